@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(hipbot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(HipbotDependencies)
+
+# Binaries are built from source on the machine that runs them, so the native instruction set is
+# the default: Eigen's vectorised exp/log in the Sinkhorn kernels gains about 2x from AVX2/AVX-512.
+option(HIPBOT_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
+option(HIPBOT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HIPBOT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Flags for hipbot's own targets only (never exported to consumers).
+function(hipbot_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(HIPBOT_NATIVE_ARCH)
+    target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
+  endif()
+endfunction()
+
+add_subdirectory(solvers)
+add_subdirectory(experiments)
+
+if(HIPBOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HIPBOT_BUILD_BENCHMARKS)
+  add_subdirectory(solvers/bench)
+endif()
+
+include(HipbotInstall)

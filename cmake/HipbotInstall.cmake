@@ -1,0 +1,23 @@
+# Installs the libraries, headers, the hipbot tool and a CMake package config, so that another
+# project can find_package(hipbot) and link hipbot::solvers.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+install(TARGETS hipbot_solvers hipbot_experiments EXPORT hipbotTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hipbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module solvers experiments)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hipbot/${module}
+          FILES_MATCHING PATTERN "*.h" PATTERN "bench" EXCLUDE)
+endforeach()
+
+set(HIPBOT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hipbot)
+install(EXPORT hipbotTargets NAMESPACE hipbot:: DESTINATION ${HIPBOT_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hipbotConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hipbotConfig.cmake INSTALL_DESTINATION ${HIPBOT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hipbotConfig.cmake ${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
+        DESTINATION ${HIPBOT_CMAKE_DIR})

@@ -1,0 +1,102 @@
+// hipbot: the command-line tool.
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "experiments/solve_json.h"
+#include "experiments/solver_comparison.h"
+#include "solvers/solver_registry.h"
+
+namespace {
+
+using hipbot::solvers::SolverRegistry;
+
+int list_solvers(bool as_json) {
+  nlohmann::json listing = nlohmann::json::array();
+  for (const auto& entry : SolverRegistry::instance().entries()) {
+    nlohmann::json item{{"name", entry.name}, {"available", entry.solver != nullptr}};
+    if (entry.solver == nullptr) {
+      item["reason"] = entry.unavailable_reason;
+    } else {
+      const auto& caps = entry.solver->capabilities();
+      item["summary"] = caps.summary;
+      nlohmann::json classes = nlohmann::json::array();
+      for (auto c : caps.problem_classes) classes.push_back(std::string(to_string(c)));
+      item["problems"] = classes;
+      item["max_entries"] = caps.max_entries;
+      item["interruptible"] = caps.interruptible;
+      item["warm_start"] = caps.uses_warm_start;
+      nlohmann::json options = nlohmann::json::array();
+      for (const auto& spec : caps.options) {
+        options.push_back({{"name", spec.name}, {"default", spec.default_value},
+                           {"meaning", spec.meaning}});
+      }
+      item["options"] = options;
+    }
+    listing.push_back(item);
+  }
+  if (as_json) {
+    std::cout << listing.dump() << '\n';
+    return 0;
+  }
+  for (const auto& item : listing) {
+    std::cout << item["name"].get<std::string>() << ": ";
+    if (!item["available"].get<bool>()) {
+      std::cout << "NOT AVAILABLE (" << item["reason"].get<std::string>() << ")\n";
+      continue;
+    }
+    std::cout << item["summary"].get<std::string>() << "\n  problems:";
+    for (const auto& c : item["problems"]) std::cout << ' ' << c.get<std::string>() << ';';
+    std::cout << "\n  max entries: " << item["max_entries"].get<long long>()
+              << ", time limit: "
+              << (item["interruptible"].get<bool>() ? "honoured during the solve"
+                                                    : "checked before the start only (cannot be interrupted)")
+              << ", warm start: " << (item["warm_start"].get<bool>() ? "yes" : "no") << '\n';
+    for (const auto& o : item["options"]) {
+      std::cout << "  option " << o["name"].get<std::string>() << " (default "
+                << o["default"].get<std::string>() << "): " << o["meaning"].get<std::string>()
+                << '\n';
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hipbot: hierarchical policy blending as optimal transport"};
+  app.require_subcommand(1);
+
+  std::string solve_file = "-";
+  auto* solve = app.add_subcommand("solve", "Solve one OT problem given as JSON (README.md)");
+  solve->add_option("file", solve_file, "problem file, or - for standard input");
+
+  bool solvers_json = false;
+  auto* list = app.add_subcommand("solvers", "List the registered solvers");
+  list->add_flag("--json", solvers_json, "one JSON array on one line");
+
+  std::uint64_t seed = 7;
+  auto* compare = app.add_subcommand("compare", "Every solver on a fixed set of seeded problems");
+  compare->add_option("--seed", seed, "seed of the random problems");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*solve) {
+    if (solve_file == "-") return hipbot::experiments::run_solve(std::cin, std::cout, std::cerr);
+    std::ifstream in(solve_file);
+    if (!in) {
+      std::cerr << "file: cannot open '" << solve_file << "'\n";
+      return 2;
+    }
+    return hipbot::experiments::run_solve(in, std::cout, std::cerr);
+  }
+  if (*list) return list_solvers(solvers_json);
+  if (*compare) {
+    const auto rows = hipbot::experiments::run_comparison(
+        hipbot::experiments::default_comparison_cases(seed));
+    hipbot::experiments::print_comparison(rows, std::cout);
+  }
+  return 0;
+}

@@ -1,0 +1,47 @@
+#pragma once
+// The JSON format of `hipbot solve`, the contract other tools use to check hipbot's solvers
+// (documented in README.md, "hipbot solve").
+//
+// Input: {"C": [[...]], "a": [...], "b": [...], "reg": 0.1,
+//         "reg_m": 1.0 | "inf" | [a_side, b_side],          (omitted: "inf", balanced)
+//         "solver": "sinkhorn_unbalanced",
+//         "options": {"max_iter": int, "tol": x, "time_limit_s": x | "inf", "trace": bool,
+//                     <backend option>: number | bool | string},
+//         "warm_start": {"f": [...], "g": [...]}}            (optional)
+// Output: one line {"solver", "status", "message", "iterations", "plan", "transport_cost",
+//         "objective", "optimality_residual", "marginal_residual", "time_s", "potentials"};
+//         numbers with 17 significant digits, non-finite numbers as null.
+
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "solvers/ot_problem.h"
+#include "solvers/ot_result.h"
+#include "solvers/solver_options.h"
+
+namespace hipbot::experiments {
+
+// Invalid input; what() is one line "field: reason".
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SolveRequest {
+  std::string solver;
+  solvers::OtProblem problem;
+  solvers::SolverOptions options;
+};
+
+// Throws InputError for malformed JSON, unknown keys, wrong types or sizes.
+SolveRequest parse_solve_request(std::string_view json_text);
+
+std::string result_to_json(const solvers::OtResult& result);
+
+// `hipbot solve`: reads a request, solves it with the registry, prints one line. Returns the exit
+// code: 0 when a result was printed, 2 for invalid input ("field: reason" on err, nothing on out).
+int run_solve(std::istream& in, std::ostream& out, std::ostream& err);
+
+}  // namespace hipbot::experiments

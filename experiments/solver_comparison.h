@@ -1,0 +1,36 @@
+#pragma once
+// `hipbot compare`: every registered solver on a fixed set of seeded problems, as a table.
+// The main job until the closed-loop experiments exist.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "solvers/ot_problem.h"
+#include "solvers/ot_result.h"
+
+namespace hipbot::experiments {
+
+struct ComparisonCase {
+  std::string name;
+  solvers::OtProblem problem;
+};
+
+struct ComparisonRow {
+  std::string case_name;
+  solvers::OtResult result;
+  // Largest |P - P_reference| over the entries, relative to the plan's mass; the reference is the
+  // case's converged row with the smallest optimality residual. NaN for the reference itself
+  // and for unconverged rows.
+  double plan_difference = 0.0;
+};
+
+std::vector<ComparisonCase> default_comparison_cases(std::uint64_t seed);
+
+// Runs every available registered solver that accepts each case's problem class.
+std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cases);
+
+void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out);
+
+}  // namespace hipbot::experiments

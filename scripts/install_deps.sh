@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs, from Debian's archive, exactly the packages hipbot needs that are not yet installed.
+# Idempotent: a second run installs nothing and does not touch the network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev            # linear algebra
+  coinor-libipopt-dev      # ipopt_uot backend
+  liblemon-dev             # exact_lp backend (network simplex)
+  libnlopt-dev libnlopt-cxx-dev  # derivative-free and L-BFGS backends
+  libceres-dev             # ceres_dual backend
+  libsuitesparse-dev       # CHOLMOD for newton_cholmod
+  nlohmann-json3-dev       # JSON problem and result format
+  libyaml-cpp-dev          # experiment configs
+  libcli11-dev             # command line
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev         # benchmarks
+  python3-numpy python3-matplotlib python3-pot  # side-by-side POT script, plots
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install_deps: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps: must run as root to install packages (missing: ${missing[*]})" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install_deps: done"

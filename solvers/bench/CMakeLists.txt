@@ -1,0 +1,1 @@
+add_executable(solvers_bench bench.cc)

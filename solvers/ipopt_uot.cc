@@ -1,0 +1,268 @@
+#include "solvers/ipopt_uot.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <string>
+
+namespace hipbot::solvers {
+namespace {
+
+using Eigen::Index;
+using Ipopt::Number;
+using IpIndex = Ipopt::Index;
+
+// x = [P (column-major, n*m), r (n), c (m)]; constraints r_i - sum_j P_ij = 0 (n) and
+// c_j - sum_i P_ij = 0 (m).
+class UotProgram final : public Ipopt::TNLP {
+ public:
+  UotProgram(const OtProblem& problem, const SolveClock& clock)
+      : problem_(problem), clock_(clock), n_(problem.rows()), m_(problem.cols()) {}
+
+  bool get_nlp_info(IpIndex& num_vars, IpIndex& num_constraints, IpIndex& nnz_jac,
+                    IpIndex& nnz_hess, IndexStyleEnum& index_style) override {
+    num_vars = static_cast<IpIndex>(n_ * m_ + n_ + m_);
+    num_constraints = static_cast<IpIndex>(n_ + m_);
+    nnz_jac = static_cast<IpIndex>(2 * n_ * m_ + n_ + m_);
+    nnz_hess = num_vars;  // diagonal
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(IpIndex num_vars, Number* x_l, Number* x_u, IpIndex num_constraints,
+                       Number* g_l, Number* g_u) override {
+    for (IpIndex k = 0; k < num_vars; ++k) {
+      x_l[k] = 0.0;
+      x_u[k] = 2e19;  // Ipopt's +infinity
+    }
+    for (IpIndex k = 0; k < num_constraints; ++k) g_l[k] = g_u[k] = 0.0;
+    return true;
+  }
+
+  bool get_starting_point(IpIndex, bool init_x, Number* x, bool init_z, Number*, Number*,
+                          IpIndex, bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    Eigen::Map<Eigen::MatrixXd> plan(x, n_, m_);
+    if (problem_.warm_start) {
+      const Potentials& p = *problem_.warm_start;
+      for (Index j = 0; j < m_; ++j) {
+        plan.col(j).array() =
+            ((p.f.array() + p.g[j] - problem_.C.col(j).array()) / problem_.reg).exp();
+      }
+    } else {
+      // The independent coupling with the geometric mean of the two masses.
+      plan = problem_.a * problem_.b.transpose() / std::sqrt(problem_.a.sum() * problem_.b.sum());
+    }
+    plan = plan.cwiseMax(1e-12 * std::min(problem_.a.minCoeff(), problem_.b.minCoeff()));
+    Eigen::Map<Eigen::VectorXd>(x + n_ * m_, n_) = plan.rowwise().sum();
+    Eigen::Map<Eigen::VectorXd>(x + n_ * m_ + n_, m_) = plan.colwise().sum().transpose();
+    return true;
+  }
+
+  bool eval_f(IpIndex, const Number* x, bool, Number& value) override {
+    const Eigen::Map<const Eigen::ArrayXd> p(x, n_ * m_), r(x + n_ * m_, n_),
+        c(x + n_ * m_ + n_, m_);
+    if ((p <= 0.0).any() || (r <= 0.0).any() || (c <= 0.0).any()) return false;
+    const Eigen::Map<const Eigen::ArrayXd> cost(problem_.C.data(), n_ * m_);
+    const Eigen::ArrayXd a = problem_.a.array(), b = problem_.b.array();
+    value = (p * cost).sum() + problem_.reg * (p * (p.log() - 1.0)).sum() +
+            problem_.reg_m_a * (r * (r / a).log() - r + a).sum() +
+            problem_.reg_m_b * (c * (c / b).log() - c + b).sum();
+    return std::isfinite(value);
+  }
+
+  bool eval_grad_f(IpIndex, const Number* x, bool, Number* grad) override {
+    const Eigen::Map<const Eigen::ArrayXd> p(x, n_ * m_), r(x + n_ * m_, n_),
+        c(x + n_ * m_ + n_, m_);
+    const Eigen::Map<const Eigen::ArrayXd> cost(problem_.C.data(), n_ * m_);
+    Eigen::Map<Eigen::ArrayXd>(grad, n_ * m_) = cost + problem_.reg * p.log();
+    Eigen::Map<Eigen::ArrayXd>(grad + n_ * m_, n_) =
+        problem_.reg_m_a * (r / problem_.a.array()).log();
+    Eigen::Map<Eigen::ArrayXd>(grad + n_ * m_ + n_, m_) =
+        problem_.reg_m_b * (c / problem_.b.array()).log();
+    return true;
+  }
+
+  bool eval_g(IpIndex, const Number* x, bool, IpIndex, Number* g) override {
+    const Eigen::Map<const Eigen::MatrixXd> p(x, n_, m_);
+    Eigen::Map<Eigen::VectorXd>(g, n_) =
+        Eigen::Map<const Eigen::VectorXd>(x + n_ * m_, n_) - p.rowwise().sum();
+    Eigen::Map<Eigen::VectorXd>(g + n_, m_) =
+        Eigen::Map<const Eigen::VectorXd>(x + n_ * m_ + n_, m_) - p.colwise().sum().transpose();
+    return true;
+  }
+
+  bool eval_jac_g(IpIndex, const Number*, bool, IpIndex, IpIndex, IpIndex* rows, IpIndex* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      IpIndex k = 0;
+      for (Index j = 0; j < m_; ++j) {
+        for (Index i = 0; i < n_; ++i) {
+          const auto var = static_cast<IpIndex>(i + n_ * j);
+          rows[k] = static_cast<IpIndex>(i);
+          cols[k++] = var;
+          rows[k] = static_cast<IpIndex>(n_ + j);
+          cols[k++] = var;
+        }
+      }
+      for (Index i = 0; i < n_ + m_; ++i) {
+        rows[k] = static_cast<IpIndex>(i);
+        cols[k++] = static_cast<IpIndex>(n_ * m_ + i);
+      }
+      return true;
+    }
+    const Index plan_entries = 2 * n_ * m_;
+    for (Index k = 0; k < plan_entries; ++k) values[k] = -1.0;
+    for (Index k = plan_entries; k < plan_entries + n_ + m_; ++k) values[k] = 1.0;
+    return true;
+  }
+
+  bool eval_h(IpIndex num_vars, const Number* x, bool, Number obj_factor, IpIndex, const Number*,
+              bool, IpIndex, IpIndex* rows, IpIndex* cols, Number* values) override {
+    if (values == nullptr) {
+      for (IpIndex k = 0; k < num_vars; ++k) rows[k] = cols[k] = k;
+      return true;
+    }
+    const Eigen::Map<const Eigen::ArrayXd> p(x, n_ * m_), r(x + n_ * m_, n_),
+        c(x + n_ * m_ + n_, m_);
+    Eigen::Map<Eigen::ArrayXd>(values, n_ * m_) = obj_factor * problem_.reg / p;
+    Eigen::Map<Eigen::ArrayXd>(values + n_ * m_, n_) = obj_factor * problem_.reg_m_a / r;
+    Eigen::Map<Eigen::ArrayXd>(values + n_ * m_ + n_, m_) = obj_factor * problem_.reg_m_b / c;
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, IpIndex iteration, Number, Number, Number,
+                             Number, Number, Number, Number, Number, IpIndex,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iteration;
+    if (clock_.expired()) {
+      stopped_on_time_ = true;
+      return false;
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, IpIndex, const Number* x, const Number*,
+                         const Number*, IpIndex, const Number*, const Number*, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    plan_ = Eigen::Map<const Eigen::MatrixXd>(x, n_, m_);
+  }
+
+  const Eigen::MatrixXd& plan() const { return plan_; }
+  int iterations() const { return iterations_; }
+  bool stopped_on_time() const { return stopped_on_time_; }
+
+ private:
+  const OtProblem& problem_;
+  const SolveClock& clock_;
+  const Index n_, m_;
+  Eigen::MatrixXd plan_;
+  int iterations_ = 0;
+  bool stopped_on_time_ = false;
+};
+
+const char* ipopt_status_name(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown Ipopt status";
+}
+
+std::mutex& ipopt_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
+
+IpoptUotSolver::IpoptUotSolver()
+    : Solver("ipopt_uot", [] {
+        Capabilities caps;
+        caps.summary = "interior point (Ipopt + MUMPS) on the UOT primal, exact diagonal Hessian";
+        caps.problem_classes = {ProblemClass::kUnbalancedEntropic};
+        caps.max_entries = 250'000;  // a 500 x 500 KKT system; larger ones take minutes
+        caps.uses_warm_start = true;
+        caps.options = {{"mu_strategy", "adaptive", "Ipopt's barrier update: adaptive or monotone"}};
+        return caps;
+      }()) {}
+
+void IpoptUotSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
+                              const SolveClock& clock, OtResult& result) const {
+  BackendOptionReader reader(options, name());
+  const std::string mu_strategy = reader.choice("mu_strategy", "adaptive", {"adaptive", "monotone"});
+  if (std::string error = reader.finish(); !error.empty()) {
+    result.status = Status::kInvalidInput;
+    result.message = error;
+    return;
+  }
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetNumericValue("tol", options.tol);
+  app->Options()->SetIntegerValue("max_iter", options.max_iter);
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+  app->Options()->SetStringValue("mu_strategy", mu_strategy);
+  app->Options()->SetStringValue("jac_c_constant", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "exact");
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.status = Status::kNumericalFailure;
+    result.message = "numerical_failure: Ipopt failed to initialise";
+    return;
+  }
+  Ipopt::SmartPtr<UotProgram> program = new UotProgram(problem, clock);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(program);
+  result.iterations = program->iterations();
+  const std::string ipopt_says = std::string("Ipopt: ") + ipopt_status_name(status);
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+      result.status = Status::kConverged;
+      result.message = "converged: " + ipopt_says;
+      break;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      result.status = Status::kIterationLimit;
+      result.message = "iteration_limit: " + ipopt_says;
+      break;
+    case Ipopt::User_Requested_Stop:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      result.status = program->stopped_on_time() || status == Ipopt::Maximum_CpuTime_Exceeded
+                          ? Status::kTimeLimit
+                          : Status::kNumericalFailure;
+      result.message = to_string(result.status).data() + std::string(": ") + ipopt_says;
+      break;
+    default:
+      result.status = Status::kNumericalFailure;
+      result.message = "numerical_failure: " + ipopt_says;
+      break;
+  }
+  result.plan = program->plan();
+  if (result.plan.size() == 0) return;
+  const Eigen::ArrayXd r = result.plan.rowwise().sum();
+  const Eigen::ArrayXd c = result.plan.colwise().sum().transpose();
+  result.potentials.f = -problem.reg_m_a * (r / problem.a.array()).log();
+  result.potentials.g = -problem.reg_m_b * (c / problem.b.array()).log();
+}
+
+}  // namespace hipbot::solvers

@@ -1,0 +1,41 @@
+#pragma once
+// The one evaluator every solver's result is scored with (objective and residuals as defined in
+// ot_problem.h). Solvers never report their own objective: solve() calls evaluate_plan().
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "solvers/ot_problem.h"
+
+namespace hipbot::solvers {
+
+struct PlanEvaluation {
+  // <P, C>
+  double transport_cost = 0.0;
+  // The full objective of ot_problem.h for the problem's class: entropy term reg sum P(log P - 1)
+  // (dropped at reg = 0), KL terms (dropped on an infinite side). For the LP: <P, C>.
+  double objective = 0.0;
+  // First-order optimality in units of reg:
+  //  - unbalanced: max over P_ij > 0 of
+  //      |C_ij + reg log P_ij + reg_m_a log(r_i / a_i) + reg_m_b log(c_j / b_j)| / reg,
+  //    with r = P 1, c = P^T 1 (no potentials needed);
+  //  - balanced entropic: max over P_ij > 0 of |C_ij + reg log P_ij - f_i - g_j| / reg, from the
+  //    result's potentials;
+  //  - exact LP: max(dual infeasibility max_ij (f_i + g_j - C_ij)+, complementary slackness
+  //    max over P_ij > 0 of |C_ij - f_i - g_j|) / max(1, max |C|).
+  // Empty when the potentials it needs are missing.
+  std::optional<double> optimality_residual;
+  // (||P 1 - a||_1 + ||P^T 1 - b||_1) / sum(a): feasibility for balanced problems, and how far
+  // an unbalanced plan's marginals are from the priors.
+  double marginal_residual = 0.0;
+};
+
+// `plan` must be n x m, finite and nonnegative; `potentials` may be null or have the problem's
+// sizes.
+PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& plan,
+                             const Potentials* potentials);
+
+// KLt(w || z) of ot_problem.h; +inf when some w_k > 0 has z_k = 0.
+double generalized_kl(const Eigen::VectorXd& w, const Eigen::VectorXd& z);
+
+}  // namespace hipbot::solvers

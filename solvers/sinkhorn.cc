@@ -1,0 +1,273 @@
+#include "solvers/sinkhorn.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hipbot::solvers {
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// out_k = LSE_l((p_l - M_lk) / eps) for every column k of M; buf has M.rows() entries.
+void column_lse(const MatrixXd& M, const VectorXd& p, double inv_eps, VectorXd& out,
+                VectorXd& buf) {
+  if (M.rows() == 1) {  // the log-sum-exp of one term is the term
+    out.array() = (p[0] - M.row(0).transpose().array()) * inv_eps;
+    return;
+  }
+  for (Index k = 0; k < M.cols(); ++k) {
+    buf.array() = (p.array() - M.col(k).array()) * inv_eps;
+    const double largest = buf.maxCoeff();
+    out[k] = largest + std::log((buf.array() - largest).exp().sum());
+  }
+}
+
+double log_sum_exp(const Eigen::ArrayXd& x) {
+  const double largest = x.maxCoeff();
+  return largest + std::log((x - largest).exp().sum());
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+// One solve: workspace allocated once, sweeps allocate nothing.
+class LogDomainScaling {
+ public:
+  LogDomainScaling(const OtProblem& problem, const SinkhornSettings& settings,
+                   const SolverOptions& options, const SolveClock& clock, OtResult& result)
+      : problem_(problem),
+        settings_(settings),
+        options_(options),
+        clock_(clock),
+        result_(result),
+        unbalanced_(!problem.balanced()),
+        C_(problem.C),
+        Ct_(problem.C.transpose()),
+        log_a_(problem.a.array().log()),
+        log_b_(problem.b.array().log()),
+        s_(problem.rows()),
+        t_(problem.cols()),
+        buf_n_(problem.rows()),
+        buf_m_(problem.cols()) {
+    if (problem.warm_start) {
+      f_ = problem.warm_start->f;
+      g_ = problem.warm_start->g;
+    } else {
+      f_ = VectorXd::Zero(problem.rows());
+      g_ = VectorXd::Zero(problem.cols());
+    }
+    if (options.trace) result.trace.reserve(std::min(options.max_iter, 100000));
+  }
+
+  void run() {
+    const double reg = problem_.reg;
+    bool finished = false;
+    if (settings_.epsilon_scaling) {
+      const double spread = C_.maxCoeff() - C_.minCoeff();
+      double eps = settings_.epsilon_start > 0.0 ? settings_.epsilon_start : spread;
+      for (; eps > reg && !finished; eps *= settings_.epsilon_decay) {
+        finished = !run_stage(eps, settings_.epsilon_stage_tol, /*final_stage=*/false);
+      }
+    }
+    if (!finished && run_stage(reg, options_.tol, /*final_stage=*/true)) {
+      result_.status = Status::kIterationLimit;
+      result_.message = iteration_limit_message();
+    }
+    result_.iterations = iterations_;
+    if (result_.status == Status::kNumericalFailure) return;
+    result_.potentials = Potentials{f_, g_};
+    result_.plan.resize(problem_.rows(), problem_.cols());
+    const double inv_eps = 1.0 / reg;
+    for (Index j = 0; j < C_.cols(); ++j) {
+      result_.plan.col(j).array() = ((f_.array() + g_[j] - C_.col(j).array()) * inv_eps).exp();
+    }
+  }
+
+ private:
+  // Sweeps at regularisation eps until the residual is <= tol. Returns true when the stage ran
+  // out of sweeps (the caller decides what that means), false when the solve is finished
+  // (converged on the final stage, or stopped by time or a numerical failure).
+  bool run_stage(double eps, double tol, bool final_stage) {
+    const double inv_eps = 1.0 / eps;
+    const double rho_a = problem_.reg_m_a;
+    const double rho_b = problem_.reg_m_b;
+    const double k_a = unbalanced_ ? rho_a / (rho_a + eps) : 1.0;
+    const double k_b = unbalanced_ ? rho_b / (rho_b + eps) : 1.0;
+    const double translation_scale = rho_a * rho_b / (rho_a + rho_b);
+    const bool translate = unbalanced_ && settings_.translation_invariant;
+    bool t_current = false;  // t_ holds the column log-sums of the current (f, g) at this eps
+
+    while (iterations_ < options_.max_iter) {
+      column_lse(Ct_, g_, inv_eps, s_, buf_m_);  // s_i = LSE_j((g_j - C_ij) / eps)
+      if (t_current) {
+        const double residual = unbalanced_ ? optimality_residual(eps, inv_eps)
+                                            : marginal_residual(inv_eps);
+        if (!std::isfinite(residual)) {
+          result_.status = Status::kNumericalFailure;
+          result_.message = "numerical_failure: non-finite residual at sweep " +
+                            std::to_string(iterations_);
+          return false;
+        }
+        record(residual);
+        if (residual <= tol) {
+          if (!final_stage) return true;
+          result_.status = Status::kConverged;
+          result_.message = "converged: residual " + number_text(residual) + " after " +
+                            std::to_string(iterations_) + " sweeps";
+          return false;
+        }
+      }
+      if (clock_.expired()) {
+        result_.status = Status::kTimeLimit;
+        result_.message = "time_limit: stopped after " + std::to_string(iterations_) +
+                          " sweeps, residual " + number_text(last_residual_);
+        return false;
+      }
+      f_.array() = (k_a * eps) * (log_a_ - s_.array());
+      column_lse(C_, f_, inv_eps, t_, buf_n_);  // t_j = LSE_i((f_i - C_ij) / eps)
+      g_.array() = (k_b * eps) * (log_b_ - t_.array());
+      if (translate) {
+        const double shift =
+            translation_scale * (log_sum_exp(log_a_ - f_.array() / rho_a) -
+                                 log_sum_exp(log_b_ - g_.array() / rho_b));
+        f_.array() += shift;
+        g_.array() -= shift;
+        t_.array() += shift * inv_eps;
+      }
+      t_current = true;
+      ++iterations_;
+    }
+    return true;
+  }
+
+  // objective.h's unbalanced residual from the potentials: the stationarity of entry (i, j) is
+  // alpha_i + gamma_j with alpha_i = f_i + rho_a log(r_i / a_i), gamma_j likewise.
+  double optimality_residual(double eps, double inv_eps) {
+    buf_n_.array() = f_.array() + problem_.reg_m_a * (f_.array() * inv_eps + s_.array() - log_a_);
+    buf_m_.array() = g_.array() + problem_.reg_m_b * (g_.array() * inv_eps + t_.array() - log_b_);
+    const double high = buf_n_.maxCoeff() + buf_m_.maxCoeff();
+    const double low = buf_n_.minCoeff() + buf_m_.minCoeff();
+    return std::max(std::abs(high), std::abs(low)) / eps;
+  }
+
+  double marginal_residual(double inv_eps) {
+    const double row_error =
+        ((f_.array() * inv_eps + s_.array()).exp() - problem_.a.array()).abs().sum();
+    const double col_error =
+        ((g_.array() * inv_eps + t_.array()).exp() - problem_.b.array()).abs().sum();
+    return (row_error + col_error) / mass_a_;
+  }
+
+  std::string iteration_limit_message() const {
+    std::ostringstream message;
+    message << "iteration_limit: residual " << number_text(last_residual_) << " after "
+            << iterations_ << " sweeps (tol " << number_text(options_.tol) << ")";
+    if (best_residual_iteration_ < iterations_ * 9 / 10) {
+      message << "; stalled since sweep " << best_residual_iteration_ << " near "
+              << number_text(best_residual_)
+              << ", likely the floating-point floor of the residual (about "
+                 "(1 + reg_m/reg) * 1e-16 * |f|/reg)";
+    }
+    return message.str();
+  }
+
+  void record(double residual) {
+    last_residual_ = residual;
+    if (residual < best_residual_ * 0.99) {
+      best_residual_ = residual;
+      best_residual_iteration_ = iterations_;
+    }
+    if (options_.trace) result_.trace.push_back({iterations_, residual, clock_.elapsed_s()});
+  }
+
+  const OtProblem& problem_;
+  const SinkhornSettings& settings_;
+  const SolverOptions& options_;
+  const SolveClock& clock_;
+  OtResult& result_;
+  const bool unbalanced_;
+  const MatrixXd& C_;
+  const MatrixXd Ct_;  // C^T, so that both sweeps read contiguous columns
+  const Eigen::ArrayXd log_a_;
+  const Eigen::ArrayXd log_b_;
+  const double mass_a_ = problem_.a.sum();
+  VectorXd f_, g_, s_, t_, buf_n_, buf_m_;
+  int iterations_ = 0;
+  double last_residual_ = kInf;
+  double best_residual_ = kInf;
+  int best_residual_iteration_ = 0;
+};
+
+void solve_by_scaling(const OtProblem& problem, const SolverOptions& options,
+                      const SolveClock& clock, const std::string& name, OtResult& result) {
+  BackendOptionReader reader(options, name);
+  const SinkhornSettings settings = SinkhornSettings::read(reader, !problem.balanced());
+  if (std::string error = reader.finish(); !error.empty()) {
+    result.status = Status::kInvalidInput;
+    result.message = error;
+    return;
+  }
+  LogDomainScaling(problem, settings, options, clock, result).run();
+}
+
+Capabilities sinkhorn_capabilities(bool unbalanced) {
+  Capabilities caps;
+  caps.problem_classes = {unbalanced ? ProblemClass::kUnbalancedEntropic
+                                     : ProblemClass::kBalancedEntropic};
+  caps.summary = unbalanced
+                     ? "log-domain generalised scaling with translation-invariant steps"
+                     : "log-domain Sinkhorn for the balanced entropic problem";
+  caps.uses_warm_start = true;
+  caps.options = SinkhornSettings::specs(unbalanced);
+  return caps;
+}
+
+}  // namespace
+
+std::vector<OptionSpec> SinkhornSettings::specs(bool unbalanced) {
+  std::vector<OptionSpec> specs;
+  if (unbalanced) {
+    specs.push_back({"translation_invariant", "true",
+                     "translation step after each sweep (Sejourne et al. 2022)"});
+  }
+  specs.push_back({"epsilon_scaling", "false", "solve a decreasing sequence of reg first"});
+  specs.push_back({"epsilon_start", "0", "first stage's reg; 0 = max(C) - min(C)"});
+  specs.push_back({"epsilon_decay", "0.5", "ratio of consecutive stages' reg, in (0, 1)"});
+  specs.push_back({"epsilon_stage_tol", "0.01", "tolerance of the intermediate stages"});
+  return specs;
+}
+
+SinkhornSettings SinkhornSettings::read(BackendOptionReader& reader, bool unbalanced) {
+  SinkhornSettings s;
+  if (unbalanced) s.translation_invariant = reader.flag("translation_invariant", true);
+  s.epsilon_scaling = reader.flag("epsilon_scaling", s.epsilon_scaling);
+  s.epsilon_start = reader.number("epsilon_start", s.epsilon_start, -1e-300, kInf);
+  s.epsilon_decay = reader.number("epsilon_decay", s.epsilon_decay, 0.0, 0.999);
+  s.epsilon_stage_tol = reader.number("epsilon_stage_tol", s.epsilon_stage_tol, 0.0, 1e6);
+  return s;
+}
+
+SinkhornUnbalancedSolver::SinkhornUnbalancedSolver()
+    : Solver("sinkhorn_unbalanced", sinkhorn_capabilities(true)) {}
+
+void SinkhornUnbalancedSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
+                                        const SolveClock& clock, OtResult& result) const {
+  solve_by_scaling(problem, options, clock, name(), result);
+}
+
+SinkhornBalancedSolver::SinkhornBalancedSolver()
+    : Solver("sinkhorn_balanced", sinkhorn_capabilities(false)) {}
+
+void SinkhornBalancedSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
+                                      const SolveClock& clock, OtResult& result) const {
+  solve_by_scaling(problem, options, clock, name(), result);
+}
+
+}  // namespace hipbot::solvers

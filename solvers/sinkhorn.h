@@ -1,0 +1,56 @@
+#pragma once
+// Generalised matrix scaling (Chizat et al. 2018) for the entropic problems of ot_problem.h, in
+// the log domain: potentials f, g are updated by stable log-sum-exp sweeps, so no kernel
+// exp(-C/reg) is ever formed and reg down to 1e-4 with costs up to 1e3 cannot underflow.
+//
+// One sweep (an "iteration"):
+//   f_i <- k_a * reg * (log a_i - LSE_j((g_j - C_ij) / reg)),   k_a = reg_m_a / (reg_m_a + reg)
+//   g_j <- k_b * reg * (log b_j - LSE_i((f_i - C_ij) / reg)),   k_b likewise (1 when balanced)
+// Unbalanced problems add a translation step (Sejourne, Vialard, Peyre 2022): (f + l, g - l)
+// leaves the plan unchanged, and the l maximising the dual is closed-form,
+//   l = reg_m_a reg_m_b / (reg_m_a + reg_m_b) * (log sum_i a_i e^{-f_i/reg_m_a}
+//                                              - log sum_j b_j e^{-g_j/reg_m_b}).
+// Without it the sweep contracts like (reg_m / (reg_m + reg))^2 and nearly balanced problems
+// need ~1e6 sweeps; with it they converge in tens.
+//
+// The stopping test reuses the sweep's own log-sums: log r_i = f_i/reg + LSE_j(...), so the
+// residual of objective.h costs O(n + m) per sweep, not O(nm).
+//
+// Epsilon scaling (option): solve a sequence reg_0 > reg_1 > ... > reg, each stage warm-started
+// from the previous potentials and stopped at a loose stage tolerance.
+
+#include "solvers/solver.h"
+
+namespace hipbot::solvers {
+
+struct SinkhornSettings {
+  bool translation_invariant = true;  // unbalanced only
+  bool epsilon_scaling = false;
+  double epsilon_start = 0.0;         // first stage's reg; 0 = max(C) - min(C)
+  double epsilon_decay = 0.5;         // ratio between consecutive stages, in (0, 1)
+  double epsilon_stage_tol = 1e-2;    // stopping tolerance of the intermediate stages
+
+  static std::vector<OptionSpec> specs(bool unbalanced);
+  // Reads the backend options; the reader records errors naming the field.
+  static SinkhornSettings read(BackendOptionReader& reader, bool unbalanced);
+};
+
+class SinkhornUnbalancedSolver final : public Solver {
+ public:
+  SinkhornUnbalancedSolver();
+
+ private:
+  void do_solve(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
+                OtResult& result) const override;
+};
+
+class SinkhornBalancedSolver final : public Solver {
+ public:
+  SinkhornBalancedSolver();
+
+ private:
+  void do_solve(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
+                OtResult& result) const override;
+};
+
+}  // namespace hipbot::solvers

@@ -1,0 +1,73 @@
+#pragma once
+// The solver interface. solve() is non-virtual: it validates the problem and options, checks that
+// the backend accepts the problem's class and size, removes zero-mass rows and columns, times the
+// call, runs the backend's do_solve(), checks what came back and scores it with the shared
+// evaluator. A backend only implements do_solve() on a clean problem.
+
+#include <chrono>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "solvers/ot_problem.h"
+#include "solvers/ot_result.h"
+#include "solvers/solver_options.h"
+
+namespace hipbot::solvers {
+
+struct Capabilities {
+  std::string summary;
+  std::vector<ProblemClass> problem_classes;
+  // Largest n * m the backend takes; larger problems are refused with a message naming C.
+  Eigen::Index max_entries = std::numeric_limits<Eigen::Index>::max();
+  // True when time_limit_s is honoured during the solve; false when it is checked only before
+  // the backend starts (the backend cannot be interrupted).
+  bool interruptible = true;
+  bool uses_warm_start = false;
+  std::vector<OptionSpec> options;
+
+  bool accepts(ProblemClass problem_class) const;
+};
+
+class SolveClock {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit SolveClock(double time_limit_s);
+  double elapsed_s() const;
+  // Cheap when there is no limit: no clock read.
+  bool expired() const { return has_limit_ && elapsed_s() > time_limit_s_; }
+
+ private:
+  Clock::time_point start_;
+  double time_limit_s_;
+  bool has_limit_;
+};
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  const std::string& name() const { return name_; }
+  const Capabilities& capabilities() const { return capabilities_; }
+
+  // Thread-safe: backends keep no state between calls. Never throws on bad input: it returns
+  // status kInvalidInput with a "field: reason" message.
+  OtResult solve(const OtProblem& problem, const SolverOptions& options = {}) const;
+
+ protected:
+  Solver(std::string name, Capabilities capabilities);
+
+ private:
+  // Called with a validated problem of an accepted class whose a and b are strictly positive.
+  // Fills plan, potentials, status, message, iterations and (when options.trace) trace. A backend
+  // refuses its own bad backend options with kInvalidInput.
+  virtual void do_solve(const OtProblem& problem, const SolverOptions& options,
+                        const SolveClock& clock, OtResult& result) const = 0;
+
+  std::string name_;
+  Capabilities capabilities_;
+};
+
+}  // namespace hipbot::solvers

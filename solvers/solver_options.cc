@@ -1,0 +1,118 @@
+#include "solvers/solver_options.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hipbot::solvers {
+namespace {
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+}  // namespace
+
+std::string SolverOptions::validate() const {
+  if (max_iter < 1) return "options.max_iter: must be >= 1 (got " + std::to_string(max_iter) + ")";
+  if (!std::isfinite(tol) || tol <= 0.0) {
+    return "options.tol: must be finite and > 0 (got " + number_text(tol) + ")";
+  }
+  if (std::isnan(time_limit_s) || time_limit_s <= 0.0) {
+    return "options.time_limit_s: must be > 0 or inf (got " + number_text(time_limit_s) + ")";
+  }
+  return {};
+}
+
+BackendOptionReader::BackendOptionReader(const SolverOptions& options,
+                                         std::string_view solver_name)
+    : options_(options), solver_name_(solver_name) {}
+
+const OptionValue* BackendOptionReader::find(const std::string& key) {
+  known_.push_back(key);
+  auto it = options_.backend.find(key);
+  return it == options_.backend.end() ? nullptr : &it->second;
+}
+
+void BackendOptionReader::fail(const std::string& key, const std::string& reason) {
+  if (error_.empty()) error_ = "options." + key + ": " + reason;
+}
+
+double BackendOptionReader::number(const std::string& key, double default_value,
+                                   double min_exclusive, double max_inclusive) {
+  const OptionValue* value = find(key);
+  if (value == nullptr) return default_value;
+  const double* x = std::get_if<double>(value);
+  if (x == nullptr) {
+    fail(key, "must be a number");
+    return default_value;
+  }
+  if (!(*x > min_exclusive && *x <= max_inclusive)) {
+    fail(key, "must be in (" + number_text(min_exclusive) + ", " + number_text(max_inclusive) +
+                  "] (got " + number_text(*x) + ")");
+    return default_value;
+  }
+  return *x;
+}
+
+int BackendOptionReader::integer(const std::string& key, int default_value, int min_inclusive,
+                                 int max_inclusive) {
+  const OptionValue* value = find(key);
+  if (value == nullptr) return default_value;
+  const double* x = std::get_if<double>(value);
+  if (x == nullptr || std::floor(*x) != *x) {
+    fail(key, "must be an integer");
+    return default_value;
+  }
+  if (*x < min_inclusive || *x > max_inclusive) {
+    fail(key, "must be in [" + std::to_string(min_inclusive) + ", " +
+                  std::to_string(max_inclusive) + "] (got " + number_text(*x) + ")");
+    return default_value;
+  }
+  return static_cast<int>(*x);
+}
+
+bool BackendOptionReader::flag(const std::string& key, bool default_value) {
+  const OptionValue* value = find(key);
+  if (value == nullptr) return default_value;
+  const bool* x = std::get_if<bool>(value);
+  if (x == nullptr) {
+    fail(key, "must be true or false");
+    return default_value;
+  }
+  return *x;
+}
+
+std::string BackendOptionReader::choice(const std::string& key, const std::string& default_value,
+                                        std::initializer_list<const char*> allowed) {
+  const OptionValue* value = find(key);
+  if (value == nullptr) return default_value;
+  const std::string* x = std::get_if<std::string>(value);
+  std::string list;
+  for (const char* name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
+  if (x == nullptr) {
+    fail(key, "must be one of " + list);
+    return default_value;
+  }
+  for (const char* name : allowed) {
+    if (*x == name) return *x;
+  }
+  fail(key, "unknown value '" + *x + "' (one of " + list + ")");
+  return default_value;
+}
+
+std::string BackendOptionReader::finish() const {
+  if (!error_.empty()) return error_;
+  for (const auto& [key, value] : options_.backend) {
+    if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
+      std::string list;
+      for (const auto& name : known_) list += (list.empty() ? "" : ", ") + name;
+      return "options." + key + ": unknown option for " + solver_name_ +
+             (list.empty() ? std::string(" (it takes none)") : " (known: " + list + ")");
+    }
+  }
+  return {};
+}
+
+}  // namespace hipbot::solvers

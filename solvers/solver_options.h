@@ -1,0 +1,67 @@
+#pragma once
+// Options of a solve: a part every solver reads, and a per-backend part whose keys each backend
+// parses into its own typed settings struct (in-class defaults, validity check).
+
+#include <initializer_list>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "solvers/ot_problem.h"
+
+namespace hipbot::solvers {
+
+using OptionValue = std::variant<bool, double, std::string>;
+
+struct SolverOptions {
+  // Iterations of the backend's main loop (Sinkhorn sweeps, Ipopt iterations, ...).
+  int max_iter = 10000;
+  // Stopping tolerance. Unbalanced problems: optimality_residual <= tol (see objective.h).
+  // Balanced entropic: marginal_residual <= tol. The exact LP ignores it.
+  // ipopt_uot passes it to Ipopt's own `tol` (its scaled NLP error), see ipopt_uot.h.
+  double tol = 1e-9;
+  // Wall-time budget of the solve in seconds; inf = none.
+  double time_limit_s = kInf;
+  // Record one TraceRow per check of the stopping test.
+  bool trace = false;
+  // Backend-specific keys (e.g. "epsilon_scaling"); a backend refuses keys it does not know.
+  std::map<std::string, OptionValue> backend;
+
+  // Empty when valid; otherwise "options.<field>: reason".
+  std::string validate() const;
+};
+
+// Describes one backend option for `hipbot solvers` and error messages.
+struct OptionSpec {
+  std::string name;
+  std::string default_value;
+  std::string meaning;
+};
+
+// Reads SolverOptions::backend into typed settings. Collects the first error, naming the field;
+// finish() also refuses keys nobody asked for.
+class BackendOptionReader {
+ public:
+  BackendOptionReader(const SolverOptions& options, std::string_view solver_name);
+
+  double number(const std::string& key, double default_value, double min_exclusive,
+                double max_inclusive);
+  int integer(const std::string& key, int default_value, int min_inclusive, int max_inclusive);
+  bool flag(const std::string& key, bool default_value);
+  std::string choice(const std::string& key, const std::string& default_value,
+                     std::initializer_list<const char*> allowed);
+  // Empty when every key was known and valid; otherwise "options.<key>: reason".
+  std::string finish() const;
+
+ private:
+  const OptionValue* find(const std::string& key);
+  void fail(const std::string& key, const std::string& reason);
+
+  const SolverOptions& options_;
+  std::string solver_name_;
+  std::vector<std::string> known_;
+  std::string error_;
+};
+
+}  // namespace hipbot::solvers

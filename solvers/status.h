@@ -1,0 +1,21 @@
+#pragma once
+// Outcome of a solve. Every result carries one of these and a human-readable message.
+
+#include <optional>
+#include <string_view>
+
+namespace hipbot::solvers {
+
+enum class Status {
+  kConverged,         // the solver's stopping test (see SolverOptions::tol) was met
+  kIterationLimit,    // SolverOptions::max_iter reached first; the plan is the last iterate
+  kTimeLimit,         // SolverOptions::time_limit_s reached first; the plan is the last iterate
+  kNumericalFailure,  // the iteration produced non-finite numbers; the plan must not be used
+  kInvalidInput,      // the problem or options were refused; the message names the field
+  kNotAvailable,      // the backend was compiled out; the message says which package is missing
+};
+
+std::string_view to_string(Status status);
+std::optional<Status> status_from_string(std::string_view text);
+
+}  // namespace hipbot::solvers
