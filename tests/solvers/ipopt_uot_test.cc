@@ -1,1 +1,60 @@
+// ipopt_uot against sinkhorn_unbalanced (two independent methods), and its status mapping.
 #include <gtest/gtest.h>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace hipbot::solvers {
+namespace {
+
+const Solver* ipopt() { return SolverRegistry::instance().find("ipopt_uot"); }
+
+TEST(IpoptUot, AgreesWithSinkhornOnRandomProblems) {
+  if (ipopt() == nullptr) GTEST_SKIP() << "ipopt_uot not available";
+  struct Case { Eigen::Index n, m; double reg, reg_m, mass_b; };
+  for (const Case c : {Case{8, 1, 0.05, 1.0, 1.0}, Case{12, 2, 0.05, 1.0, 1.0},
+                       Case{30, 20, 0.1, 10.0, 4.0}, Case{25, 25, 0.5, 0.01, 1.0},
+                       Case{40, 30, 0.02, 1.0, 2.0}}) {
+    SCOPED_TRACE(std::to_string(c.n) + "x" + std::to_string(c.m) + " reg " + std::to_string(c.reg));
+    const OtProblem p = random_points_problem(c.n, c.m, c.reg, c.reg_m, c.n + c.m, 1.0, c.mass_b);
+    SolverOptions options;
+    options.tol = 1e-8;
+    const OtResult interior = ipopt()->solve(p, options);
+    const OtResult scaling = SolverRegistry::instance().solve("sinkhorn_unbalanced", p);
+    ASSERT_TRUE(interior.converged()) << interior.message;
+    ASSERT_TRUE(scaling.converged()) << scaling.message;
+    const double mass = scaling.plan.sum();
+    EXPECT_LT((interior.plan - scaling.plan).cwiseAbs().maxCoeff(), 1e-5 * mass);
+    EXPECT_NEAR(interior.evaluation->objective, scaling.evaluation->objective,
+                1e-6 * std::max(1.0, std::abs(scaling.evaluation->objective)));
+    // The Sinkhorn plan is the more accurate minimiser: Ipopt's objective is not lower.
+    EXPECT_GE(interior.evaluation->objective, scaling.evaluation->objective - 1e-12);
+  }
+}
+
+TEST(IpoptUot, StatusesMapFromIpopt) {
+  if (ipopt() == nullptr) GTEST_SKIP() << "ipopt_uot not available";
+  const OtProblem p = random_points_problem(20, 20, 0.05, 1.0, 3);
+  SolverOptions options;
+  options.max_iter = 2;
+  const OtResult limited = ipopt()->solve(p, options);
+  EXPECT_EQ(limited.status, Status::kIterationLimit) << limited.message;
+  EXPECT_NE(limited.message.find("Maximum_Iterations_Exceeded"), std::string::npos);
+  EXPECT_TRUE(limited.plan.allFinite());
+  options.max_iter = 1000;
+  options.time_limit_s = 1e-9;
+  const OtResult timed = ipopt()->solve(p, options);
+  EXPECT_EQ(timed.status, Status::kTimeLimit) << timed.message;
+}
+
+TEST(IpoptUot, UnknownOptionIsRefused) {
+  if (ipopt() == nullptr) GTEST_SKIP() << "ipopt_uot not available";
+  SolverOptions options;
+  options.backend["linear_solver"] = std::string("ma27");
+  const OtResult r = ipopt()->solve(random_uniform_problem(3, 3, 0.1, 1.0, 1), options);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
+  EXPECT_EQ(r.message.rfind("options.linear_solver:", 0), 0u) << r.message;
+}
+
+}  // namespace
+}  // namespace hipbot::solvers

@@ -1,1 +1,78 @@
+// The registry: built-ins, run-time registration of a solver written outside hipbot.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace hipbot::solvers {
+namespace {
+
+TEST(Registry, ListsTheBuiltInBackends) {
+  const auto names = SolverRegistry::instance().names();
+  for (const char* name : {"sinkhorn_unbalanced", "sinkhorn_balanced", "exact_lp", "ipopt_uot"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  }
+}
+
+// A deliberately plain solver: the closed form of n x 1 problems.
+class ColumnClosedForm final : public Solver {
+ public:
+  ColumnClosedForm() : Solver("column_closed_form", [] {
+    Capabilities caps;
+    caps.summary = "closed form for one column";
+    caps.problem_classes = {ProblemClass::kUnbalancedEntropic};
+    return caps;
+  }()) {}
+
+ private:
+  void do_solve(const OtProblem& p, const SolverOptions&, const SolveClock&,
+                OtResult& result) const override {
+    if (p.cols() != 1) {
+      result.status = Status::kInvalidInput;
+      result.message = "C: column_closed_form needs one column";
+      return;
+    }
+    const double reg = p.reg, rho_a = p.reg_m_a, rho_b = p.reg_m_b;
+    const Eigen::ArrayXd w = p.a.array().pow(rho_a / (reg + rho_a)) *
+                             (-p.C.col(0).array() / (reg + rho_a)).exp();
+    result.plan = w.matrix() * std::exp(-rho_b / (reg + rho_a + rho_b) * std::log(w.sum() / p.b[0]));
+    result.status = Status::kConverged;
+    result.message = "closed form";
+  }
+};
+
+TEST(Registry, RunTimeRegistrationAndTheSharedEvaluator) {
+  SolverRegistry registry;
+  register_builtin_solvers(registry);
+  registry.add(std::make_unique<ColumnClosedForm>());
+  EXPECT_THROW(registry.add(std::make_unique<ColumnClosedForm>()), std::invalid_argument);
+  const OtProblem p = random_uniform_problem(9, 1, 0.05, 1.0, 2);
+  const OtResult mine = registry.solve("column_closed_form", p);
+  const OtResult reference = registry.solve("sinkhorn_unbalanced", p);
+  ASSERT_TRUE(mine.converged());
+  EXPECT_LT((mine.plan - reference.plan).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LE(*mine.evaluation->optimality_residual, 1e-9);  // scored by the shared evaluator
+  EXPECT_NEAR(mine.evaluation->objective, reference.evaluation->objective, 1e-12);
+}
+
+TEST(Registry, UnavailableBackendReportsWhy) {
+  SolverRegistry registry;
+  registry.add_unavailable("gpu_sinkhorn", "built without CUDA");
+  const OtResult r = registry.solve("gpu_sinkhorn", random_uniform_problem(2, 2, 0.1, 1.0, 1));
+  EXPECT_EQ(r.status, Status::kNotAvailable);
+  EXPECT_NE(r.message.find("built without CUDA"), std::string::npos);
+  EXPECT_EQ(registry.find("gpu_sinkhorn"), nullptr);
+}
+
+TEST(Registry, StatusNamesRoundTrip) {
+  for (Status s : {Status::kConverged, Status::kIterationLimit, Status::kTimeLimit,
+                   Status::kNumericalFailure, Status::kInvalidInput, Status::kNotAvailable}) {
+    EXPECT_EQ(status_from_string(to_string(s)), s);
+  }
+  EXPECT_FALSE(status_from_string("done").has_value());
+}
+
+}  // namespace
+}  // namespace hipbot::solvers

@@ -1,1 +1,145 @@
+// Properties of the scaling solvers beyond the shared suite.
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace hipbot::solvers {
+namespace {
+
+const SolverRegistry& registry() { return SolverRegistry::instance(); }
+
+TEST(Sinkhorn, TranslationStepRemovesTheSlowModeOfNearlyBalancedProblems) {
+  // reg_m / reg = 1e4: plain scaling contracts like (1e4 / (1e4 + 1))^2 per sweep.
+  const OtProblem p = random_points_problem(20, 15, 0.1, 1e3, 5);
+  SolverOptions options;
+  options.max_iter = 5000;
+  const OtResult with_step = registry().solve("sinkhorn_unbalanced", p, options);
+  ASSERT_EQ(with_step.status, Status::kConverged) << with_step.message;
+  EXPECT_LT(with_step.iterations, 500);
+  options.backend["translation_invariant"] = false;
+  const OtResult plain = registry().solve("sinkhorn_unbalanced", p, options);
+  EXPECT_EQ(plain.status, Status::kIterationLimit) << plain.message;
+}
+
+TEST(Sinkhorn, LargeRegMApproachesTheBalancedPlan) {
+  const OtProblem balanced = random_points_problem(25, 30, 0.05, kInf, 8);
+  const OtResult reference = registry().solve("sinkhorn_balanced", balanced);
+  ASSERT_TRUE(reference.converged()) << reference.message;
+  double previous = kInf;
+  for (double reg_m : {1.0, 1e2, 1e4}) {
+    OtProblem p = balanced;
+    p.reg_m_a = p.reg_m_b = reg_m;
+    SolverOptions options;
+    options.tol = 1e-7;  // the floating-point floor of the residual grows like reg_m / reg
+    const OtResult r = registry().solve("sinkhorn_unbalanced", p, options);
+    ASSERT_TRUE(r.converged()) << r.message;
+    const double gap = (r.plan - reference.plan).cwiseAbs().maxCoeff();
+    EXPECT_LT(gap, previous * 0.1) << "reg_m " << reg_m;
+    previous = gap;
+  }
+  EXPECT_LT(previous, 1e-5);
+}
+
+TEST(Sinkhorn, SmallRegApproachesTheExactLpCost) {
+  if (registry().find("exact_lp") == nullptr) GTEST_SKIP() << "exact_lp not available";
+  const OtProblem exact = random_points_problem(30, 30, 0.0, kInf, 21);
+  const OtResult lp = registry().solve("exact_lp", exact);
+  ASSERT_TRUE(lp.converged());
+  double previous = kInf;
+  for (double reg : {1e-1, 1e-2, 1e-3}) {
+    OtProblem p = exact;
+    p.reg = reg;
+    SolverOptions options;
+    options.max_iter = 100000;
+    options.backend["epsilon_scaling"] = true;
+    const OtResult r = registry().solve("sinkhorn_balanced", p, options);
+    ASSERT_TRUE(r.converged()) << r.message;
+    const double gap = r.evaluation->transport_cost - lp.evaluation->transport_cost;
+    EXPECT_GE(gap, -1e-12) << "the LP optimum is a lower bound on any feasible plan's cost";
+    EXPECT_LT(gap, previous) << "reg " << reg;
+    // <P_reg, C> - <P*, C> <= reg (H(P_reg) - H(P*)) <= reg log(n m) for unit mass.
+    EXPECT_LE(gap, reg * std::log(30.0 * 30.0)) << "reg " << reg;
+    previous = gap;
+  }
+}
+
+TEST(Sinkhorn, TinyRegWithLargeCostsIsFiniteAndHonest) {
+  // reg = 1e-4, costs up to 1e3: C / reg up to 1e7, every kernel entry underflows.
+  OtProblem p = random_points_problem(40, 30, 1e-4, 1.0, 2);
+  p.C *= 1e3;
+  SolverOptions options;
+  options.max_iter = 3000;
+  const OtResult plain = registry().solve("sinkhorn_unbalanced", p, options);
+  ASSERT_GT(plain.plan.size(), 0);
+  EXPECT_TRUE(plain.plan.allFinite());
+  EXPECT_TRUE(plain.status == Status::kConverged || plain.status == Status::kIterationLimit)
+      << plain.message;
+  if (plain.status == Status::kIterationLimit) {
+    EXPECT_EQ(plain.iterations, 3000);
+  }
+  options.backend["epsilon_scaling"] = true;
+  const OtResult scaled = registry().solve("sinkhorn_unbalanced", p, options);
+  ASSERT_GT(scaled.plan.size(), 0);
+  EXPECT_TRUE(scaled.plan.allFinite());
+  // Epsilon scaling helps: a smaller residual (or convergence) within the same budget.
+  EXPECT_TRUE(scaled.converged() || *scaled.evaluation->optimality_residual <
+                                        *plain.evaluation->optimality_residual)
+      << "plain: " << plain.message << "; scaled: " << scaled.message;
+  if (scaled.converged()) {
+    EXPECT_LE(*scaled.evaluation->optimality_residual, 1e-6);
+  }
+}
+
+TEST(Sinkhorn, WarmStartFromASimilarProblemSavesSweeps) {
+  OtProblem p = random_uniform_problem(12, 2, 0.05, 1.0, 4);
+  const OtResult cold = registry().solve("sinkhorn_unbalanced", p);
+  ASSERT_TRUE(cold.converged());
+  p.C.array() += 0.01 * Eigen::ArrayXXd::Constant(12, 2, 1.0).cwiseProduct(p.C.array());
+  const OtResult cold_next = registry().solve("sinkhorn_unbalanced", p);
+  p.warm_start = cold.potentials;
+  const OtResult warm_next = registry().solve("sinkhorn_unbalanced", p);
+  ASSERT_TRUE(warm_next.converged());
+  EXPECT_LT(warm_next.iterations, cold_next.iterations);
+  EXPECT_LT((warm_next.plan - cold_next.plan).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+TEST(Sinkhorn, TimeLimitStopsWithAFinitePlan) {
+  const OtProblem p = random_points_problem(400, 400, 1e-3, 1.0, 6);
+  SolverOptions options;
+  options.time_limit_s = 1e-3;
+  options.max_iter = 1000000;
+  const OtResult r = registry().solve("sinkhorn_unbalanced", p, options);
+  EXPECT_EQ(r.status, Status::kTimeLimit) << r.message;
+  EXPECT_TRUE(r.plan.allFinite());
+}
+
+TEST(Sinkhorn, TraceRecordsEveryCheck) {
+  const OtProblem p = random_uniform_problem(8, 3, 0.05, 1.0, 1);
+  SolverOptions options;
+  options.trace = true;
+  const OtResult r = registry().solve("sinkhorn_unbalanced", p, options);
+  ASSERT_TRUE(r.converged());
+  ASSERT_EQ(static_cast<int>(r.trace.size()), r.iterations);
+  EXPECT_LE(r.trace.back().residual, options.tol);
+  EXPECT_NEAR(r.trace.back().residual, *r.evaluation->optimality_residual, 1e-9);
+}
+
+TEST(Sinkhorn, ScalingAllCostsByAConstantScalesThePotentials) {
+  // (C, reg, reg_m) -> (s C, s reg, s reg_m) leaves the plan unchanged.
+  const OtProblem p = random_uniform_problem(10, 4, 0.1, 2.0, 9);
+  OtProblem scaled = p;
+  scaled.C *= 1e3;
+  scaled.reg *= 1e3;
+  scaled.reg_m_a *= 1e3;
+  scaled.reg_m_b *= 1e3;
+  const OtResult r1 = registry().solve("sinkhorn_unbalanced", p);
+  const OtResult r2 = registry().solve("sinkhorn_unbalanced", scaled);
+  ASSERT_TRUE(r1.converged() && r2.converged());
+  EXPECT_LT((r1.plan - r2.plan).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace hipbot::solvers

@@ -1,1 +1,130 @@
+// Every registered solver on the shared fixtures: closed-form answers where they exist, the
+// shared evaluator's optimality conditions everywhere, refusals for the classes it does not take.
 #include <gtest/gtest.h>
+
+#include <map>
+
+#include "solvers/objective.h"
+#include "solvers/solver_registry.h"
+#include "tests/solvers/fixtures.h"
+
+namespace hipbot::solvers {
+namespace {
+
+// What each backend promises at default options. Unknown (added) solvers get the loosest.
+struct Expectation {
+  double plan_tolerance;      // relative to the plan's mass, scaled by the fixture's tolerance
+  double residual_tolerance;  // on the evaluator's optimality_residual; inf = not promised
+};
+
+Expectation expectation_for(const std::string& solver) {
+  static const std::map<std::string, Expectation> known{
+      {"sinkhorn_unbalanced", {1.0, 1e-8}},
+      {"sinkhorn_balanced", {1.0, 1e-8}},
+      {"exact_lp", {1.0, 1e-12}},
+      // Interior point: plans to a few 1e-6 of the mass at tol 1e-9; tiny entries are only
+      // resolved to the barrier's accuracy, so their log-stationarity is not promised.
+      {"ipopt_uot", {100.0, kInf}},
+  };
+  auto it = known.find(solver);
+  return it == known.end() ? Expectation{1000.0, kInf} : it->second;
+}
+
+class SolverSuite : public ::testing::TestWithParam<std::string> {
+ protected:
+  const Solver* solver() {
+    const Solver* s = SolverRegistry::instance().find(GetParam());
+    return s;
+  }
+};
+
+TEST_P(SolverSuite, SharedFixtures) {
+  const Solver* s = solver();
+  if (s == nullptr) GTEST_SKIP() << GetParam() << " is not available in this build";
+  const Expectation expect = expectation_for(GetParam());
+  int solved = 0;
+  for (const testing::Fixture& fixture : testing::shared_fixtures()) {
+    SCOPED_TRACE(fixture.name);
+    std::string error;
+    const ProblemClass problem_class = *fixture.problem.classify(&error);
+    const OtResult result = s->solve(fixture.problem);
+    if (!s->capabilities().accepts(problem_class)) {
+      EXPECT_EQ(result.status, Status::kInvalidInput);
+      EXPECT_TRUE(result.message.rfind("reg", 0) == 0) << result.message;
+      EXPECT_EQ(result.plan.size(), 0);
+      continue;
+    }
+    ++solved;
+    ASSERT_EQ(result.status, Status::kConverged) << result.message;
+    ASSERT_EQ(result.plan.rows(), fixture.problem.rows());
+    ASSERT_EQ(result.plan.cols(), fixture.problem.cols());
+    EXPECT_TRUE(result.plan.allFinite());
+    EXPECT_GE(result.plan.minCoeff(), 0.0);
+    for (Eigen::Index i = 0; i < fixture.problem.rows(); ++i) {
+      if (fixture.problem.a[i] == 0.0) {
+        EXPECT_EQ(result.plan.row(i).maxCoeff(), 0.0) << "row " << i;
+      }
+    }
+    for (Eigen::Index j = 0; j < fixture.problem.cols(); ++j) {
+      if (fixture.problem.b[j] == 0.0) {
+        EXPECT_EQ(result.plan.col(j).maxCoeff(), 0.0) << "col " << j;
+      }
+    }
+    ASSERT_TRUE(result.evaluation.has_value());
+    const double mass = result.plan.sum();
+    if (fixture.expected.size() > 0) {
+      EXPECT_LE((result.plan - fixture.expected).cwiseAbs().maxCoeff(),
+                fixture.plan_tolerance * expect.plan_tolerance * mass)
+          << "plan\n" << result.plan << "\nexpected\n" << fixture.expected;
+    }
+    if (fixture.problem.balanced()) {
+      EXPECT_LE(result.evaluation->marginal_residual, 1e-8);
+    }
+    if (std::isfinite(expect.residual_tolerance)) {
+      ASSERT_TRUE(result.evaluation->optimality_residual.has_value());
+      EXPECT_LE(*result.evaluation->optimality_residual, expect.residual_tolerance);
+    }
+  }
+  EXPECT_GT(solved, 0) << GetParam() << " solved none of the shared fixtures";
+}
+
+// Random problems of many shapes: KKT conditions through the shared evaluator.
+TEST_P(SolverSuite, RandomShapesMeetTheSharedConditions) {
+  const Solver* s = solver();
+  if (s == nullptr) GTEST_SKIP() << GetParam() << " is not available in this build";
+  const Expectation expect = expectation_for(GetParam());
+  struct Shape { Eigen::Index n, m; };
+  for (const Shape shape : {Shape{1, 1}, Shape{1, 7}, Shape{9, 1}, Shape{12, 2}, Shape{40, 25},
+                            Shape{300, 200}}) {
+    for (const ProblemClass problem_class :
+         {ProblemClass::kUnbalancedEntropic, ProblemClass::kBalancedEntropic,
+          ProblemClass::kBalancedExact}) {
+      if (!s->capabilities().accepts(problem_class)) continue;
+      if (shape.n * shape.m > s->capabilities().max_entries) continue;
+      // Ipopt's interior point at 300 x 200 takes tens of seconds: the suite stays fast.
+      if (shape.n * shape.m > 20000 && !std::isfinite(expect.residual_tolerance)) continue;
+      const double reg = problem_class == ProblemClass::kBalancedExact ? 0.0 : 0.05;
+      const double reg_m = problem_class == ProblemClass::kUnbalancedEntropic ? 1.0 : kInf;
+      const OtProblem problem = random_points_problem(shape.n, shape.m, reg, reg_m, 3);
+      SCOPED_TRACE(std::to_string(shape.n) + "x" + std::to_string(shape.m) + " " +
+                   std::string(to_string(problem_class)));
+      const OtResult result = s->solve(problem);
+      ASSERT_EQ(result.status, Status::kConverged) << result.message;
+      if (problem.balanced()) {
+        EXPECT_LE(result.evaluation->marginal_residual, 1e-8);
+      }
+      if (std::isfinite(expect.residual_tolerance)) {
+        EXPECT_LE(*result.evaluation->optimality_residual, expect.residual_tolerance);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRegistered, SolverSuite,
+                         ::testing::ValuesIn(SolverRegistry::instance().names()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           return param.param;
+                         });
+
+}  // namespace
+}  // namespace hipbot::solvers
