@@ -132,7 +132,7 @@ SolveRequest parse_solve_request(std::string_view json_text) {
   json document;
   try {
     document = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // syntax errors, and numbers beyond double range
     fail("json", std::string("malformed input: ") + error.what());
   }
   if (!document.is_object()) fail("json", "the problem must be a JSON object");

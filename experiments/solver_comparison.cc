@@ -81,8 +81,8 @@ void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out)
                   r.iterations, r.time_s * 1e3, objective, opt, marg, row.plan_difference);
     out << line;
   }
-  out << "max dP: largest entry of |P - P_ref| / sum(P_ref), P_ref the first converged solver of "
-         "the problem\n(smallest optimality residual); nan for the reference and unconverged rows.\n";
+  out << "max dP: largest entry of |P - P_ref| / sum(P_ref); P_ref is the problem's converged row "
+         "with the\nsmallest optimality residual; nan for the reference and for unconverged rows.\n";
 }
 
 }  // namespace hipbot::experiments

@@ -25,6 +25,19 @@ void column_lse(const MatrixXd& M, const VectorXd& p, double inv_eps, VectorXd& 
   }
 }
 
+// out_i = LSE_k((p_k - M_ik) / eps) over the rows of a column-major M, without transposing it:
+// one pass for the row maxima, one for the sums. buf has M.rows() entries.
+void row_lse(const MatrixXd& M, const VectorXd& p, double inv_eps, VectorXd& out,
+             VectorXd& buf) {
+  out.setConstant(-kInf);
+  for (Index k = 0; k < M.cols(); ++k) out.array() = out.array().max(p[k] - M.col(k).array());
+  buf.setZero();
+  for (Index k = 0; k < M.cols(); ++k) {
+    buf.array() += ((p[k] - M.col(k).array() - out.array()) * inv_eps).exp();
+  }
+  out.array() = out.array() * inv_eps + buf.array().log();
+}
+
 double log_sum_exp(const Eigen::ArrayXd& x) {
   const double largest = x.maxCoeff();
   return largest + std::log((x - largest).exp().sum());
@@ -37,6 +50,13 @@ std::string number_text(double value) {
   return out.str();
 }
 
+// Problems at least this large use the kernel-domain path under domain "auto": below it the
+// log-sum-exp sweeps are as fast and K would be rebuilt for few sweeps.
+constexpr Eigen::Index kKernelMinEntries = 4096;
+// Largest |f - fa| / eps (log of a scaling) before K is rebuilt; e^30 ~ 1e13 keeps every
+// matrix-vector product far from overflow.
+constexpr double kAbsorbLog = 30.0;
+
 // One solve: workspace allocated once, sweeps allocate nothing.
 class LogDomainScaling {
  public:
@@ -48,8 +68,9 @@ class LogDomainScaling {
         clock_(clock),
         result_(result),
         unbalanced_(!problem.balanced()),
+        use_kernel_(settings.domain == "kernel" ||
+                    (settings.domain == "auto" && problem.C.size() >= kKernelMinEntries)),
         C_(problem.C),
-        Ct_(problem.C.transpose()),
         log_a_(problem.a.array().log()),
         log_b_(problem.b.array().log()),
         s_(problem.rows()),
@@ -62,6 +83,11 @@ class LogDomainScaling {
     } else {
       f_ = VectorXd::Zero(problem.rows());
       g_ = VectorXd::Zero(problem.cols());
+    }
+    if (use_kernel_) {
+      K_.resize(problem.rows(), problem.cols());
+    } else {
+      Ct_ = problem.C.transpose();
     }
     if (options.trace) result.trace.reserve(std::min(options.max_iter, 100000));
   }
@@ -81,6 +107,7 @@ class LogDomainScaling {
       result_.message = iteration_limit_message();
     }
     result_.iterations = iterations_;
+    result_.message += domain_note();
     if (result_.status == Status::kNumericalFailure) return;
     result_.potentials = Potentials{f_, g_};
     result_.plan.resize(problem_.rows(), problem_.cols());
@@ -105,7 +132,7 @@ class LogDomainScaling {
     bool t_current = false;  // t_ holds the column log-sums of the current (f, g) at this eps
 
     while (iterations_ < options_.max_iter) {
-      column_lse(Ct_, g_, inv_eps, s_, buf_m_);  // s_i = LSE_j((g_j - C_ij) / eps)
+      row_log_sums(inv_eps);  // s_i = LSE_j((g_j - C_ij) / eps)
       if (t_current) {
         const double residual = unbalanced_ ? optimality_residual(eps, inv_eps)
                                             : marginal_residual(inv_eps);
@@ -131,7 +158,7 @@ class LogDomainScaling {
         return false;
       }
       f_.array() = (k_a * eps) * (log_a_ - s_.array());
-      column_lse(C_, f_, inv_eps, t_, buf_n_);  // t_j = LSE_i((f_i - C_ij) / eps)
+      column_log_sums(inv_eps);  // t_j = LSE_i((f_i - C_ij) / eps)
       g_.array() = (k_b * eps) * (log_b_ - t_.array());
       if (translate) {
         const double shift =
@@ -143,8 +170,72 @@ class LogDomainScaling {
       }
       t_current = true;
       ++iterations_;
+      if (use_kernel_) maintain_kernel(inv_eps);
     }
     return true;
+  }
+
+  // The kernel-domain path keeps K = exp((fa + ga - C) / eps) for potentials fa, ga absorbed at
+  // some sweep; a half sweep is then one matrix-vector product, sum_j K_ij e^{(g_j - ga_j)/eps},
+  // instead of n m exponentials. K is rebuilt ("absorption") when the scalings e^{(f - fa)/eps}
+  // grow past e^kAbsorbLog, at a new eps, or when a sum under- or overflowed (that half sweep
+  // then runs in the log domain).
+  void row_log_sums(double inv_eps) {
+    if (!use_kernel_) {
+      column_lse(Ct_, g_, inv_eps, s_, buf_m_);
+      return;
+    }
+    if (kernel_ready_) {
+      buf_m_.array() = ((g_ - ga_).array() * inv_eps).exp();
+      s_.noalias() = K_ * buf_m_;
+      if (sums_usable(s_)) {
+        s_.array() = s_.array().log() - fa_.array() * inv_eps;
+        return;
+      }
+      kernel_ready_ = false;
+    }
+    ++log_domain_half_sweeps_;
+    row_lse(C_, g_, inv_eps, s_, buf_n_);
+  }
+
+  void column_log_sums(double inv_eps) {
+    if (use_kernel_ && kernel_ready_) {
+      buf_n_.array() = ((f_ - fa_).array() * inv_eps).exp();
+      t_.noalias() = K_.transpose() * buf_n_;
+      if (sums_usable(t_)) {
+        t_.array() = t_.array().log() - ga_.array() * inv_eps;
+        return;
+      }
+      kernel_ready_ = false;
+    }
+    if (use_kernel_) ++log_domain_half_sweeps_;
+    column_lse(C_, f_, inv_eps, t_, buf_n_);
+  }
+
+  static bool sums_usable(const VectorXd& sums) {
+    return sums.minCoeff() > 1e-280 && sums.maxCoeff() < 1e280;
+  }
+
+  void maintain_kernel(double inv_eps) {
+    if (kernel_ready_ && kernel_eps_inv_ == inv_eps &&
+        ((f_ - fa_).cwiseAbs().maxCoeff() * inv_eps) < kAbsorbLog &&
+        ((g_ - ga_).cwiseAbs().maxCoeff() * inv_eps) < kAbsorbLog) {
+      return;
+    }
+    fa_ = f_;
+    ga_ = g_;
+    for (Index j = 0; j < C_.cols(); ++j) {
+      K_.col(j).array() = ((fa_.array() + ga_[j] - C_.col(j).array()) * inv_eps).exp();
+    }
+    kernel_eps_inv_ = inv_eps;
+    kernel_ready_ = true;
+    ++absorptions_;
+  }
+
+  std::string domain_note() const {
+    if (!use_kernel_) return " (log domain)";
+    return " (kernel domain, " + std::to_string(absorptions_) + " absorptions, " +
+           std::to_string(log_domain_half_sweeps_) + " half sweeps in the log domain)";
   }
 
   // objective.h's unbalanced residual from the potentials: the stationarity of entry (i, j) is
@@ -193,8 +284,15 @@ class LogDomainScaling {
   const SolveClock& clock_;
   OtResult& result_;
   const bool unbalanced_;
+  const bool use_kernel_;
   const MatrixXd& C_;
-  const MatrixXd Ct_;  // C^T, so that both sweeps read contiguous columns
+  MatrixXd Ct_;  // log domain: C^T, so that both sweeps read contiguous columns
+  MatrixXd K_;   // kernel domain: exp((fa + ga - C) / eps)
+  VectorXd fa_, ga_;
+  double kernel_eps_inv_ = 0.0;
+  bool kernel_ready_ = false;
+  int absorptions_ = 0;
+  int log_domain_half_sweeps_ = 0;
   const Eigen::ArrayXd log_a_;
   const Eigen::ArrayXd log_b_;
   const double mass_a_ = problem_.a.sum();
@@ -237,6 +335,8 @@ std::vector<OptionSpec> SinkhornSettings::specs(bool unbalanced) {
     specs.push_back({"translation_invariant", "true",
                      "translation step after each sweep (Sejourne et al. 2022)"});
   }
+  specs.push_back({"domain", "auto",
+                   "log, kernel, or auto (kernel from 4096 entries): where sweeps are computed"});
   specs.push_back({"epsilon_scaling", "false", "solve a decreasing sequence of reg first"});
   specs.push_back({"epsilon_start", "0", "first stage's reg; 0 = max(C) - min(C)"});
   specs.push_back({"epsilon_decay", "0.5", "ratio of consecutive stages' reg, in (0, 1)"});
@@ -247,6 +347,7 @@ std::vector<OptionSpec> SinkhornSettings::specs(bool unbalanced) {
 SinkhornSettings SinkhornSettings::read(BackendOptionReader& reader, bool unbalanced) {
   SinkhornSettings s;
   if (unbalanced) s.translation_invariant = reader.flag("translation_invariant", true);
+  s.domain = reader.choice("domain", s.domain, {"auto", "log", "kernel"});
   s.epsilon_scaling = reader.flag("epsilon_scaling", s.epsilon_scaling);
   s.epsilon_start = reader.number("epsilon_start", s.epsilon_start, -1e-300, kInf);
   s.epsilon_decay = reader.number("epsilon_decay", s.epsilon_decay, 0.0, 0.999);

@@ -16,8 +16,17 @@
 // The stopping test reuses the sweep's own log-sums: log r_i = f_i/reg + LSE_j(...), so the
 // residual of objective.h costs O(n + m) per sweep, not O(nm).
 //
+// Kernel domain (option "domain"; automatic for large problems): the same sweeps computed as
+// matrix-vector products with K = exp((fa + ga - C) / reg) for potentials fa, ga absorbed at an
+// earlier sweep, so a half sweep reads K once instead of taking n m exponentials. K is rebuilt
+// when the scalings grow large, and a half sweep whose sums under- or overflow is redone in the
+// log domain, so the result never depends on exp(-C/reg) being representable.
+//
 // Epsilon scaling (option): solve a sequence reg_0 > reg_1 > ... > reg, each stage warm-started
 // from the previous potentials and stopped at a loose stage tolerance.
+
+#include <string>
+#include <vector>
 
 #include "solvers/solver.h"
 
@@ -25,6 +34,7 @@ namespace hipbot::solvers {
 
 struct SinkhornSettings {
   bool translation_invariant = true;  // unbalanced only
+  std::string domain = "auto";        // "log", "kernel", or "auto" (see sinkhorn.cc)
   bool epsilon_scaling = false;
   double epsilon_start = 0.0;         // first stage's reg; 0 = max(C) - min(C)
   double epsilon_decay = 0.5;         // ratio between consecutive stages, in (0, 1)

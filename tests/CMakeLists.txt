@@ -25,3 +25,14 @@ hipbot_test(experiments_test
   experiments/solver_comparison_test.cc
 )
 target_link_libraries(experiments_test PRIVATE hipbot::experiments nlohmann_json::nlohmann_json)
+
+# The command-line tool itself: exit codes and output of the README's examples.
+set(HIPBOT_CLI $<TARGET_FILE:hipbot>)
+add_test(NAME cli_solvers_listing COMMAND ${HIPBOT_CLI} solvers --json)
+set_tests_properties(cli_solvers_listing PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"name\":\"sinkhorn_unbalanced\"")
+add_test(NAME cli_solve_file COMMAND ${HIPBOT_CLI} solve ${CMAKE_CURRENT_SOURCE_DIR}/data/blend_8x1.json)
+set_tests_properties(cli_solve_file PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"converged\"")
+add_test(NAME cli_invalid_input_exits_2
+  COMMAND sh -c "echo '{\"C\": [[1]], \"a\": [-1], \"b\": [1], \"solver\": \"exact_lp\"}' | \"$0\" solve -; test $? -eq 2"
+          ${HIPBOT_CLI})

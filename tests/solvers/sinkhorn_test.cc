@@ -5,6 +5,7 @@
 
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
+#include "tests/solvers/fixtures.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -139,6 +140,39 @@ TEST(Sinkhorn, ScalingAllCostsByAConstantScalesThePotentials) {
   const OtResult r2 = registry().solve("sinkhorn_unbalanced", scaled);
   ASSERT_TRUE(r1.converged() && r2.converged());
   EXPECT_LT((r1.plan - r2.plan).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace hipbot::solvers
+
+namespace hipbot::solvers {
+namespace {
+
+// The kernel-domain path must give the log-domain answer on every shared fixture and on problems
+// where exp(-C/reg) underflows (absorption and log-domain half sweeps take over).
+TEST(Sinkhorn, KernelAndLogDomainsAgree) {
+  std::vector<testing::Fixture> cases = testing::shared_fixtures();
+  OtProblem underflow = random_points_problem(60, 50, 1e-3, 1.0, 12);
+  underflow.C *= 100.0;  // C / reg up to 1e5: exp(-C/reg) is 0 for almost every entry
+  cases.push_back({"underflowing kernel", underflow, {}, 0.0});
+  cases.push_back({"balanced 80x70", random_points_problem(80, 70, 0.01, kInf, 13), {}, 0.0});
+  for (const testing::Fixture& c : cases) {
+    if (c.problem.reg == 0.0) continue;
+    SCOPED_TRACE(c.name);
+    const char* name = c.problem.balanced() ? "sinkhorn_balanced" : "sinkhorn_unbalanced";
+    SolverOptions log_options, kernel_options;
+    log_options.max_iter = kernel_options.max_iter = 20000;
+    log_options.tol = kernel_options.tol = 1e-8;
+    log_options.backend["domain"] = std::string("log");
+    kernel_options.backend["domain"] = std::string("kernel");
+    const OtResult log_result = registry().solve(name, c.problem, log_options);
+    const OtResult kernel_result = registry().solve(name, c.problem, kernel_options);
+    ASSERT_EQ(log_result.status, Status::kConverged) << log_result.message;
+    ASSERT_EQ(kernel_result.status, Status::kConverged) << kernel_result.message;
+    EXPECT_NE(kernel_result.message.find("kernel domain"), std::string::npos);
+    EXPECT_LT((log_result.plan - kernel_result.plan).cwiseAbs().maxCoeff(),
+              1e-8 * log_result.plan.sum());
+  }
 }
 
 }  // namespace

@@ -1,0 +1,130 @@
+// Solver benchmarks (Release, one thread). Problems as in BENCHMARKS.md: C uniform in [0, 1]
+// (tiny policy-blending shapes) or squared distances of uniform points in [0,1]^2 over their max
+// (large), a and b uniform with mass 1, reg_m = 1, cold start unless the name says warm.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace {
+
+using hipbot::solvers::OtProblem;
+using hipbot::solvers::OtResult;
+using hipbot::solvers::Solver;
+using hipbot::solvers::SolverOptions;
+using hipbot::solvers::SolverRegistry;
+
+const Solver& solver(const char* name) { return *SolverRegistry::instance().find(name); }
+
+void report(benchmark::State& state, const OtResult& r) {
+  state.counters["sweeps"] = r.iterations;
+  state.counters["residual"] = r.evaluation ? r.evaluation->optimality_residual.value_or(-1) : -1;
+  if (!r.converged()) state.SkipWithError(r.message.c_str());
+}
+
+// Policy-blending shapes (n experts x m agents), reg 0.05, to optimality residual 1e-9.
+void BM_TinyBlend(benchmark::State& state) {
+  const OtProblem p = hipbot::solvers::random_uniform_problem(state.range(0), state.range(1), 0.05, 1.0, 42);
+  SolverOptions options;
+  options.tol = 1e-9;
+  OtResult r;
+  for (auto _ : state) {
+    r = solver("sinkhorn_unbalanced").solve(p, options);
+    benchmark::DoNotOptimize(r.plan.data());
+  }
+  report(state, r);
+}
+BENCHMARK(BM_TinyBlend)->Args({8, 1})->Args({12, 2})->Unit(benchmark::kMicrosecond);
+
+// Warm: the previous control step's potentials, on a cost matrix perturbed by 1%.
+void BM_TinyBlendWarm(benchmark::State& state) {
+  OtProblem p = hipbot::solvers::random_uniform_problem(state.range(0), state.range(1), 0.05, 1.0, 42);
+  SolverOptions options;
+  options.tol = 1e-9;
+  const OtResult previous = solver("sinkhorn_unbalanced").solve(p, options);
+  p.C *= 1.01;
+  p.warm_start = previous.potentials;
+  OtResult r;
+  for (auto _ : state) {
+    r = solver("sinkhorn_unbalanced").solve(p, options);
+    benchmark::DoNotOptimize(r.plan.data());
+  }
+  report(state, r);
+}
+BENCHMARK(BM_TinyBlendWarm)->Args({8, 1})->Args({12, 2})->Unit(benchmark::kMicrosecond);
+
+// Fixed 20 sweeps (time per sweep = Time / 20), and the bytes of C read (two half sweeps, each reads C or
+// its transpose once: 16 n m bytes per sweep).
+void BM_SinkhornLargePerSweep(benchmark::State& state) {
+  const auto n = state.range(0);
+  const OtProblem p = hipbot::solvers::random_points_problem(n, n, 0.05, 1.0, 1);
+  SolverOptions options;
+  options.max_iter = 20;
+  options.tol = 1e-300;
+  for (auto _ : state) {
+    OtResult r = solver("sinkhorn_unbalanced").solve(p, options);
+    benchmark::DoNotOptimize(r.plan.data());
+  }
+  state.SetBytesProcessed(state.iterations() * 20 * 16 * n * n);
+}
+BENCHMARK(BM_SinkhornLargePerSweep)->Arg(100)->Arg(1000)->Arg(3000)->Unit(benchmark::kMillisecond);
+
+void BM_SinkhornLargeToConvergence(benchmark::State& state) {
+  const auto n = state.range(0);
+  const OtProblem p = hipbot::solvers::random_points_problem(n, n, 0.05, 1.0, 1);
+  SolverOptions options;
+  options.tol = 1e-9;
+  OtResult r;
+  for (auto _ : state) {
+    r = solver("sinkhorn_unbalanced").solve(p, options);
+    benchmark::DoNotOptimize(r.plan.data());
+  }
+  report(state, r);
+}
+BENCHMARK(BM_SinkhornLargeToConvergence)->Arg(100)->Arg(1000)->Arg(3000)->Unit(benchmark::kMillisecond);
+
+void BM_ExactLp(benchmark::State& state) {
+  const auto n = state.range(0);
+  const OtProblem p = hipbot::solvers::random_points_problem(n, n, 0.0, hipbot::solvers::kInf, 1);
+  OtResult r;
+  for (auto _ : state) {
+    r = solver("exact_lp").solve(p);
+    benchmark::DoNotOptimize(r.plan.data());
+  }
+  if (!r.converged()) state.SkipWithError(r.message.c_str());
+}
+BENCHMARK(BM_ExactLp)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// STREAM-like triad a = b + s c over 3 x 64 MiB: the machine's memory bandwidth, measured in the
+// same run as the solver figures (bytes counted: 2 reads + 1 write).
+void BM_StreamTriad(benchmark::State& state) {
+  const size_t count = static_cast<size_t>(state.range(0));
+  std::vector<double> a(count, 0.0), b(count, 1.0), c(count, 2.0);
+  for (auto _ : state) {
+    double* __restrict pa = a.data();
+    const double* __restrict pb = b.data();
+    const double* __restrict pc = c.data();
+    for (size_t k = 0; k < count; ++k) pa[k] = pb[k] + 3.0 * pc[k];
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * 24 * static_cast<int64_t>(count));
+}
+BENCHMARK(BM_StreamTriad)->Arg(8 << 20)->Unit(benchmark::kMillisecond);
+
+// Read-only sweep over 64 MiB (what a half sweep of Sinkhorn must at least do with C).
+void BM_StreamRead(benchmark::State& state) {
+  const size_t count = static_cast<size_t>(state.range(0));
+  const Eigen::VectorXd a = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(count));
+  for (auto _ : state) {
+    double sum = a.sum();  // Eigen's vectorised reduction keeps several sums in flight
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetBytesProcessed(state.iterations() * 8 * static_cast<int64_t>(count));
+}
+BENCHMARK(BM_StreamRead)->Arg(8 << 20)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
