@@ -30,13 +30,33 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
   eval.marginal_residual =
       ((r - problem.a).lpNorm<1>() + (c - problem.b).lpNorm<1>()) / problem.a.sum();
 
+  const bool have_potentials = potentials != nullptr && potentials->f.size() == plan.rows() &&
+                               potentials->g.size() == plan.cols();
+  // Entropic stationarity of entry (i, j): C_ij + reg log P_ij + row_i + col_j with
+  // row_i = reg_m_a log(r_i / a_i), col_j = reg_m_b log(c_j / b_j) when unbalanced, and
+  // row_i = -f_i, col_j = -g_j when balanced (from the potentials).
+  const bool unbalanced = !problem.balanced();
+  const bool entropic_residual = reg > 0.0 && (unbalanced || have_potentials);
+  Eigen::ArrayXd row_term;
+  if (entropic_residual) {
+    row_term = unbalanced ? Eigen::ArrayXd(problem.reg_m_a * (r.array() / problem.a.array()).log())
+                          : Eigen::ArrayXd(-potentials->f.array());
+  }
   double entropy_term = 0.0;
+  double worst = 0.0;
   if (reg > 0.0) {
+    // Column by column with Eigen's vectorised log; entries with P_ij = 0 are masked out
+    // (0 log 0 = 0, and the residual runs over P_ij > 0 only).
+    Eigen::ArrayXd column(plan.rows());
     for (Eigen::Index j = 0; j < plan.cols(); ++j) {
-      for (Eigen::Index i = 0; i < plan.rows(); ++i) {
-        const double p = plan(i, j);
-        if (p > 0.0) entropy_term += p * (std::log(p) - 1.0);
-      }
+      const auto p = plan.col(j).array();
+      column = p.log();
+      entropy_term += (p > 0.0).select(p * (column - 1.0), 0.0).sum();
+      if (!entropic_residual) continue;
+      const double col_term =
+          unbalanced ? problem.reg_m_b * std::log(c[j] / problem.b[j]) : -potentials->g[j];
+      column = (C.col(j).array() + reg * column + row_term + col_term).abs();
+      worst = std::max(worst, (p > 0.0).select(column, 0.0).maxCoeff());
     }
     entropy_term *= reg;
   }
@@ -44,30 +64,8 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
   if (std::isfinite(problem.reg_m_a)) eval.objective += problem.reg_m_a * generalized_kl(r, problem.a);
   if (std::isfinite(problem.reg_m_b)) eval.objective += problem.reg_m_b * generalized_kl(c, problem.b);
 
-  const bool have_potentials = potentials != nullptr && potentials->f.size() == plan.rows() &&
-                               potentials->g.size() == plan.cols();
-  double worst = 0.0;
-  if (reg > 0.0 && !problem.balanced()) {
-    for (Eigen::Index j = 0; j < plan.cols(); ++j) {
-      const double col_term = problem.reg_m_b * std::log(c[j] / problem.b[j]);
-      for (Eigen::Index i = 0; i < plan.rows(); ++i) {
-        if (plan(i, j) <= 0.0) continue;
-        const double stationarity = C(i, j) + reg * std::log(plan(i, j)) +
-                                    problem.reg_m_a * std::log(r[i] / problem.a[i]) + col_term;
-        worst = std::max(worst, std::abs(stationarity) / reg);
-      }
-    }
-    eval.optimality_residual = worst;
-  } else if (reg > 0.0 && have_potentials) {
-    for (Eigen::Index j = 0; j < plan.cols(); ++j) {
-      for (Eigen::Index i = 0; i < plan.rows(); ++i) {
-        if (plan(i, j) <= 0.0) continue;
-        const double stationarity = C(i, j) + reg * std::log(plan(i, j)) -
-                                    potentials->f[i] - potentials->g[j];
-        worst = std::max(worst, std::abs(stationarity) / reg);
-      }
-    }
-    eval.optimality_residual = worst;
+  if (entropic_residual) {
+    eval.optimality_residual = worst / reg;
   } else if (reg == 0.0 && have_potentials) {
     for (Eigen::Index j = 0; j < plan.cols(); ++j) {
       for (Eigen::Index i = 0; i < plan.rows(); ++i) {

@@ -1,58 +1,51 @@
 #include "solvers/ot_problem.h"
 
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <utility>
 
 namespace hipbot::solvers {
 namespace {
 
 std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
 }
+
+// Message builders: only error paths pay for formatting.
+std::string str(std::string_view text) { return std::string(text); }
+std::string str(Eigen::Index value) { return std::to_string(value); }
 
 // "field: reason" for the first bad entry of a prior vector, or empty.
 std::string check_prior(const Eigen::VectorXd& w, std::string_view field,
                         std::string_view length_name, Eigen::Index expected) {
-  std::ostringstream error;
   if (w.size() != expected) {
-    error << field << ": has " << w.size() << " entries but C has " << expected << ' '
-          << length_name;
-    return error.str();
+    return str(field) + ": has " + str(w.size()) + " entries but C has " + str(expected) + " " +
+           str(length_name);
   }
   for (Eigen::Index k = 0; k < w.size(); ++k) {
     if (!std::isfinite(w[k])) {
-      error << field << ": entry " << k << " is not finite (" << format_number(w[k]) << ')';
-      return error.str();
+      return str(field) + ": entry " + str(k) + " is not finite (" + format_number(w[k]) + ")";
     }
     if (w[k] < 0.0) {
-      error << field << ": entry " << k << " is negative (" << format_number(w[k])
-            << "); masses must be >= 0";
-      return error.str();
+      return str(field) + ": entry " + str(k) + " is negative (" + format_number(w[k]) +
+             "); masses must be >= 0";
     }
   }
-  if (w.sum() <= 0.0) {
-    error << field << ": total mass is 0; at least one entry must be positive";
-    return error.str();
-  }
+  if (w.sum() <= 0.0) return str(field) + ": total mass is 0; at least one entry must be positive";
   return {};
 }
 
 std::string check_potential(const Eigen::VectorXd& p, std::string_view field,
                             Eigen::Index expected) {
-  std::ostringstream error;
   if (p.size() != expected) {
-    error << field << ": has " << p.size() << " entries, expected " << expected;
-    return error.str();
+    return str(field) + ": has " + str(p.size()) + " entries, expected " + str(expected);
   }
   for (Eigen::Index k = 0; k < p.size(); ++k) {
     if (std::isnan(p[k]) || p[k] == kInf) {
-      error << field << ": entry " << k << " is " << format_number(p[k])
-            << " (finite values, or -inf on a zero-mass entry)";
-      return error.str();
+      return str(field) + ": entry " + str(k) + " is " + format_number(p[k]) +
+             " (finite values, or -inf on a zero-mass entry)";
     }
   }
   return {};
@@ -72,30 +65,27 @@ std::string_view to_string(ProblemClass problem_class) {
 bool OtProblem::balanced() const { return reg_m_a == kInf && reg_m_b == kInf; }
 
 std::string OtProblem::validate() const {
-  std::ostringstream error;
   if (C.rows() == 0 || C.cols() == 0) {
-    error << "C: is empty (" << C.rows() << " x " << C.cols() << "); need at least 1 x 1";
-    return error.str();
+    return "C: is empty (" + str(C.rows()) + " x " + str(C.cols()) + "); need at least 1 x 1";
   }
-  for (Eigen::Index j = 0; j < C.cols(); ++j) {
-    for (Eigen::Index i = 0; i < C.rows(); ++i) {
-      if (!std::isfinite(C(i, j))) {
-        error << "C: entry (" << i << ", " << j << ") is not finite (" << format_number(C(i, j))
-              << ')';
-        return error.str();
+  if (!C.allFinite()) {
+    for (Eigen::Index j = 0; j < C.cols(); ++j) {
+      for (Eigen::Index i = 0; i < C.rows(); ++i) {
+        if (!std::isfinite(C(i, j))) {
+          return "C: entry (" + str(i) + ", " + str(j) + ") is not finite (" +
+                 format_number(C(i, j)) + ")";
+        }
       }
     }
   }
   if (auto e = check_prior(a, "a", "rows", C.rows()); !e.empty()) return e;
   if (auto e = check_prior(b, "b", "columns", C.cols()); !e.empty()) return e;
   if (!std::isfinite(reg) || reg < 0.0) {
-    error << "reg: must be finite and >= 0 (got " << format_number(reg) << ')';
-    return error.str();
+    return "reg: must be finite and >= 0 (got " + format_number(reg) + ")";
   }
   for (double reg_m : {reg_m_a, reg_m_b}) {
     if (std::isnan(reg_m) || reg_m <= 0.0) {
-      error << "reg_m: must be > 0 or inf (got " << format_number(reg_m) << ')';
-      return error.str();
+      return "reg_m: must be > 0 or inf (got " + format_number(reg_m) + ")";
     }
   }
   if (warm_start) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace hipbot::solvers {
@@ -43,11 +44,12 @@ double log_sum_exp(const Eigen::ArrayXd& x) {
   return largest + std::log((x - largest).exp().sum());
 }
 
+// snprintf, not a stream: stream formatting costs a microsecond of locale lookups, as much as a
+// whole policy-blending solve.
 std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
 }
 
 // Problems at least this large use the kernel-domain path under domain "auto": below it the
@@ -146,8 +148,10 @@ class LogDomainScaling {
         if (residual <= tol) {
           if (!final_stage) return true;
           result_.status = Status::kConverged;
-          result_.message = "converged: residual " + number_text(residual) + " after " +
-                            std::to_string(iterations_) + " sweeps";
+          char text[96];
+          std::snprintf(text, sizeof text, "converged: residual %.3g after %d sweeps", residual,
+                        iterations_);
+          result_.message = text;
           return false;
         }
       }

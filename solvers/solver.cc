@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <utility>
 
 namespace hipbot::solvers {
 namespace {
 
 std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
 }
 
 // Why `solver` does not take a problem of class `problem_class`, naming the field to change.

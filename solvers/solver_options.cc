@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 
 namespace hipbot::solvers {
 namespace {
 std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
 }
 }  // namespace
 
@@ -27,19 +26,21 @@ std::string SolverOptions::validate() const {
 
 BackendOptionReader::BackendOptionReader(const SolverOptions& options,
                                          std::string_view solver_name)
-    : options_(options), solver_name_(solver_name) {}
+    : options_(options), solver_name_(solver_name) {
+  known_.reserve(8);
+}
 
-const OptionValue* BackendOptionReader::find(const std::string& key) {
+const OptionValue* BackendOptionReader::find(std::string_view key) {
   known_.push_back(key);
   auto it = options_.backend.find(key);
   return it == options_.backend.end() ? nullptr : &it->second;
 }
 
-void BackendOptionReader::fail(const std::string& key, const std::string& reason) {
-  if (error_.empty()) error_ = "options." + key + ": " + reason;
+void BackendOptionReader::fail(std::string_view key, const std::string& reason) {
+  if (error_.empty()) error_ = "options." + std::string(key) + ": " + reason;
 }
 
-double BackendOptionReader::number(const std::string& key, double default_value,
+double BackendOptionReader::number(std::string_view key, double default_value,
                                    double min_exclusive, double max_inclusive) {
   const OptionValue* value = find(key);
   if (value == nullptr) return default_value;
@@ -56,7 +57,7 @@ double BackendOptionReader::number(const std::string& key, double default_value,
   return *x;
 }
 
-int BackendOptionReader::integer(const std::string& key, int default_value, int min_inclusive,
+int BackendOptionReader::integer(std::string_view key, int default_value, int min_inclusive,
                                  int max_inclusive) {
   const OptionValue* value = find(key);
   if (value == nullptr) return default_value;
@@ -73,7 +74,7 @@ int BackendOptionReader::integer(const std::string& key, int default_value, int 
   return static_cast<int>(*x);
 }
 
-bool BackendOptionReader::flag(const std::string& key, bool default_value) {
+bool BackendOptionReader::flag(std::string_view key, bool default_value) {
   const OptionValue* value = find(key);
   if (value == nullptr) return default_value;
   const bool* x = std::get_if<bool>(value);
@@ -84,7 +85,7 @@ bool BackendOptionReader::flag(const std::string& key, bool default_value) {
   return *x;
 }
 
-std::string BackendOptionReader::choice(const std::string& key, const std::string& default_value,
+std::string BackendOptionReader::choice(std::string_view key, const std::string& default_value,
                                         std::initializer_list<const char*> allowed) {
   const OptionValue* value = find(key);
   if (value == nullptr) return default_value;
@@ -107,8 +108,8 @@ std::string BackendOptionReader::finish() const {
   for (const auto& [key, value] : options_.backend) {
     if (std::find(known_.begin(), known_.end(), key) == known_.end()) {
       std::string list;
-      for (const auto& name : known_) list += (list.empty() ? "" : ", ") + name;
-      return "options." + key + ": unknown option for " + solver_name_ +
+      for (const auto& name : known_) list += (list.empty() ? "" : ", ") + std::string(name);
+      return "options." + key + ": unknown option for " + std::string(solver_name_) +
              (list.empty() ? std::string(" (it takes none)") : " (known: " + list + ")");
     }
   }

@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <map>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -26,7 +27,7 @@ struct SolverOptions {
   // Record one TraceRow per check of the stopping test.
   bool trace = false;
   // Backend-specific keys (e.g. "epsilon_scaling"); a backend refuses keys it does not know.
-  std::map<std::string, OptionValue> backend;
+  std::map<std::string, OptionValue, std::less<>> backend;
 
   // Empty when valid; otherwise "options.<field>: reason".
   std::string validate() const;
@@ -40,27 +41,27 @@ struct OptionSpec {
 };
 
 // Reads SolverOptions::backend into typed settings. Collects the first error, naming the field;
-// finish() also refuses keys nobody asked for.
+// finish() also refuses keys nobody asked for. Keys and the solver name must outlive the reader.
 class BackendOptionReader {
  public:
   BackendOptionReader(const SolverOptions& options, std::string_view solver_name);
 
-  double number(const std::string& key, double default_value, double min_exclusive,
+  double number(std::string_view key, double default_value, double min_exclusive,
                 double max_inclusive);
-  int integer(const std::string& key, int default_value, int min_inclusive, int max_inclusive);
-  bool flag(const std::string& key, bool default_value);
-  std::string choice(const std::string& key, const std::string& default_value,
+  int integer(std::string_view key, int default_value, int min_inclusive, int max_inclusive);
+  bool flag(std::string_view key, bool default_value);
+  std::string choice(std::string_view key, const std::string& default_value,
                      std::initializer_list<const char*> allowed);
   // Empty when every key was known and valid; otherwise "options.<key>: reason".
   std::string finish() const;
 
  private:
-  const OptionValue* find(const std::string& key);
-  void fail(const std::string& key, const std::string& reason);
+  const OptionValue* find(std::string_view key);
+  void fail(std::string_view key, const std::string& reason);
 
   const SolverOptions& options_;
-  std::string solver_name_;
-  std::vector<std::string> known_;
+  std::string_view solver_name_;
+  std::vector<std::string_view> known_;  // keys are literals of the backends
   std::string error_;
 };
 

@@ -5,6 +5,6 @@ hipbot_target_defaults(solvers_bench)
 if(HIPBOT_BUILD_TESTS)
   # Benchmarks are not tests: ctest runs a tiny smoke run of each, to keep them building and running.
   add_test(NAME solvers_bench_smoke
-           COMMAND solvers_bench --benchmark_filter=Tiny|Stream|Large/100/|ExactLp/100/
+           COMMAND solvers_bench --benchmark_filter=Tiny|Sweeps/100/|Convergence/100$|ExactLp/100$
                    --benchmark_min_time=0.01)
 endif()

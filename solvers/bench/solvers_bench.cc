@@ -55,21 +55,25 @@ void BM_TinyBlendWarm(benchmark::State& state) {
 }
 BENCHMARK(BM_TinyBlendWarm)->Args({8, 1})->Args({12, 2})->Unit(benchmark::kMicrosecond);
 
-// Fixed 20 sweeps (time per sweep = Time / 20), and the bytes of C read (two half sweeps, each reads C or
-// its transpose once: 16 n m bytes per sweep).
-void BM_SinkhornLargePerSweep(benchmark::State& state) {
+// A fixed number of sweeps (second argument), domain chosen automatically. The time per sweep is
+// (T(n, 110) - T(n, 10)) / 100, which cancels the per-solve work (allocation, the first sweep,
+// building K, the final plan and the shared evaluation). Each sweep reads C (or K) twice.
+void BM_SinkhornLargeSweeps(benchmark::State& state) {
   const auto n = state.range(0);
   const OtProblem p = hipbot::solvers::random_points_problem(n, n, 0.05, 1.0, 1);
   SolverOptions options;
-  options.max_iter = 20;
+  options.max_iter = static_cast<int>(state.range(1));
   options.tol = 1e-300;
   for (auto _ : state) {
     OtResult r = solver("sinkhorn_unbalanced").solve(p, options);
     benchmark::DoNotOptimize(r.plan.data());
   }
-  state.SetBytesProcessed(state.iterations() * 20 * 16 * n * n);
 }
-BENCHMARK(BM_SinkhornLargePerSweep)->Arg(100)->Arg(1000)->Arg(3000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SinkhornLargeSweeps)
+    ->Args({100, 10})->Args({100, 110})
+    ->Args({1000, 10})->Args({1000, 110})
+    ->Args({3000, 10})->Args({3000, 110})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_SinkhornLargeToConvergence(benchmark::State& state) {
   const auto n = state.range(0);
