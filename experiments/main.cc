@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -49,7 +50,10 @@ int list_solvers(bool as_json) {
     }
     std::cout << item["summary"].get<std::string>() << "\n  problems:";
     for (const auto& c : item["problems"]) std::cout << ' ' << c.get<std::string>() << ';';
-    std::cout << "\n  max entries: " << item["max_entries"].get<long long>()
+    const auto max_entries = item["max_entries"].get<long long>();
+    std::cout << "\n  max entries: "
+              << (max_entries == std::numeric_limits<long long>::max() ? std::string("no limit")
+                                                                         : std::to_string(max_entries))
               << ", time limit: "
               << (item["interruptible"].get<bool>() ? "honoured during the solve"
                                                     : "checked before the start only (cannot be interrupted)")
@@ -72,6 +76,9 @@ int main(int argc, char** argv) {
   std::string solve_file = "-";
   auto* solve = app.add_subcommand("solve", "Solve one OT problem given as JSON (README.md)");
   solve->add_option("file", solve_file, "problem file, or - for standard input");
+  int repeat = 1;
+  solve->add_option("--repeat", repeat, "solve N times; time_s is the fastest")
+      ->check(CLI::Range(1, 1000000));
 
   bool solvers_json = false;
   auto* list = app.add_subcommand("solvers", "List the registered solvers");
@@ -84,13 +91,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*solve) {
-    if (solve_file == "-") return hipbot::experiments::run_solve(std::cin, std::cout, std::cerr);
+    if (solve_file == "-") {
+      return hipbot::experiments::run_solve(std::cin, std::cout, std::cerr, repeat);
+    }
     std::ifstream in(solve_file);
     if (!in) {
       std::cerr << "file: cannot open '" << solve_file << "'\n";
       return 2;
     }
-    return hipbot::experiments::run_solve(in, std::cout, std::cerr);
+    return hipbot::experiments::run_solve(in, std::cout, std::cerr, repeat);
   }
   if (*list) return list_solvers(solvers_json);
   if (*compare) {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -207,7 +208,7 @@ std::string result_to_json(const solvers::OtResult& result) {
   return out.str();
 }
 
-int run_solve(std::istream& in, std::ostream& out, std::ostream& err) {
+int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat) {
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   SolveRequest request;
   try {
@@ -216,8 +217,14 @@ int run_solve(std::istream& in, std::ostream& out, std::ostream& err) {
     err << error.what() << '\n';
     return 2;
   }
-  const solvers::OtResult result =
-      solvers::SolverRegistry::instance().solve(request.solver, request.problem, request.options);
+  const auto& registry = solvers::SolverRegistry::instance();
+  solvers::OtResult result = registry.solve(request.solver, request.problem, request.options);
+  double fastest = result.time_s;
+  for (int k = 1; k < repeat; ++k) {
+    result = registry.solve(request.solver, request.problem, request.options);
+    fastest = std::min(fastest, result.time_s);
+  }
+  result.time_s = fastest;
   if (result.status == solvers::Status::kInvalidInput) {
     err << result.message << '\n';
     return 2;

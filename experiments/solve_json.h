@@ -42,6 +42,8 @@ std::string result_to_json(const solvers::OtResult& result);
 
 // `hipbot solve`: reads a request, solves it with the registry, prints one line. Returns the exit
 // code: 0 when a result was printed, 2 for invalid input ("field: reason" on err, nothing on out).
-int run_solve(std::istream& in, std::ostream& out, std::ostream& err);
+// With repeat > 1 the problem is solved that many times and time_s is the fastest solve (for
+// timing comparisons from other tools; the printed result is the last solve's).
+int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat = 1);
 
 }  // namespace hipbot::experiments
