@@ -17,6 +17,10 @@ target_include_directories(hipbot_solvers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hipbot>)
 target_link_libraries(hipbot_solvers PUBLIC Eigen3::Eigen)
+# Eigen's allocation and alignment depend on the SIMD flags of each translation unit; fixing the
+# maximum alignment for hipbot and every consumer keeps one ABI whatever -march they use
+# (without it, a consumer built without AVX frees hipbot's matrices wrongly).
+target_compile_definitions(hipbot_solvers PUBLIC EIGEN_MAX_ALIGN_BYTES=32)
 hipbot_target_defaults(hipbot_solvers)
 
 if(HIPBOT_HAVE_LEMON)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 namespace hipbot::solvers {
 namespace {
@@ -112,11 +113,15 @@ class LogDomainScaling {
     result_.message += domain_note();
     if (result_.status == Status::kNumericalFailure) return;
     result_.potentials = Potentials{f_, g_};
-    result_.plan.resize(problem_.rows(), problem_.cols());
+    // The plan takes over the n x m workspace (K or C^T): one large allocation less per solve,
+    // which for big problems saves thousands of page faults.
+    MatrixXd& plan = use_kernel_ ? K_ : Ct_;
+    plan.resize(problem_.rows(), problem_.cols());  // same size: the buffer is kept
     const double inv_eps = 1.0 / reg;
     for (Index j = 0; j < C_.cols(); ++j) {
-      result_.plan.col(j).array() = ((f_.array() + g_[j] - C_.col(j).array()) * inv_eps).exp();
+      plan.col(j).array() = ((f_.array() + g_[j] - C_.col(j).array()) * inv_eps).exp();
     }
+    result_.plan = std::move(plan);
   }
 
  private:

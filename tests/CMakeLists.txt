@@ -36,3 +36,8 @@ set_tests_properties(cli_solve_file PROPERTIES PASS_REGULAR_EXPRESSION "\"status
 add_test(NAME cli_invalid_input_exits_2
   COMMAND sh -c "echo '{\"C\": [[1]], \"a\": [-1], \"b\": [1], \"solver\": \"exact_lp\"}' | \"$0\" solve -; test $? -eq 2"
           ${HIPBOT_CLI})
+
+# find_package(hipbot) from outside, against an installed copy.
+add_test(NAME install_and_find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")

@@ -64,8 +64,9 @@ void BM_SinkhornLargeSweeps(benchmark::State& state) {
   SolverOptions options;
   options.max_iter = static_cast<int>(state.range(1));
   options.tol = 1e-300;
+  OtResult r;
   for (auto _ : state) {
-    OtResult r = solver("sinkhorn_unbalanced").solve(p, options);
+    r = solver("sinkhorn_unbalanced").solve(p, options);
     benchmark::DoNotOptimize(r.plan.data());
   }
 }

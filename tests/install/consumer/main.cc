@@ -1,0 +1,20 @@
+// Solves one problem through the installed registry; exit code 0 only if every built-in solver
+// is registered and sinkhorn_unbalanced converges.
+#include <iostream>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+int main() {
+  using namespace hipbot::solvers;
+  auto& registry = SolverRegistry::instance();
+  for (const char* name : {"sinkhorn_unbalanced", "sinkhorn_balanced", "exact_lp", "ipopt_uot"}) {
+    if (registry.find(name) == nullptr) {
+      std::cerr << name << " missing from the installed registry\n";
+      return 1;
+    }
+  }
+  const OtResult result = registry.solve("sinkhorn_unbalanced", random_uniform_problem(8, 1, 0.05, 1.0, 1));
+  std::cout << result.message << '\n';
+  return result.converged() ? 0 : 1;
+}
