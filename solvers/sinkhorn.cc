@@ -137,6 +137,7 @@ class LogDomainScaling {
     const double translation_scale = rho_a * rho_b / (rho_a + rho_b);
     const bool translate = unbalanced_ && settings_.translation_invariant;
     bool t_current = false;  // t_ holds the column log-sums of the current (f, g) at this eps
+    if (kernel_eps_inv_ != inv_eps) kernel_ready_ = false;  // K was built for another stage
 
     while (iterations_ < options_.max_iter) {
       row_log_sums(inv_eps);  // s_i = LSE_j((g_j - C_ij) / eps)

@@ -172,6 +172,11 @@ TEST(Sinkhorn, KernelAndLogDomainsAgree) {
     EXPECT_NE(kernel_result.message.find("kernel domain"), std::string::npos);
     EXPECT_LT((log_result.plan - kernel_result.plan).cwiseAbs().maxCoeff(),
               1e-8 * log_result.plan.sum());
+    // Epsilon scaling changes reg between stages: K must be rebuilt for each.
+    kernel_options.backend["epsilon_scaling"] = true;
+    const OtResult scaled = registry().solve(name, c.problem, kernel_options);
+    ASSERT_EQ(scaled.status, Status::kConverged) << scaled.message;
+    EXPECT_LT((log_result.plan - scaled.plan).cwiseAbs().maxCoeff(), 1e-8 * log_result.plan.sum());
   }
 }
 
