@@ -40,9 +40,9 @@ void row_lse(const MatrixXd& M, const VectorXd& p, double inv_eps, VectorXd& out
   out.array() = out.array() * inv_eps + buf.array().log();
 }
 
-double log_sum_exp(const Eigen::ArrayXd& x) {
+double log_sum_exp(const VectorXd& x) {
   const double largest = x.maxCoeff();
-  return largest + std::log((x - largest).exp().sum());
+  return largest + std::log((x.array() - largest).exp().sum());
 }
 
 // snprintf, not a stream: stream formatting costs a microsecond of locale lookups, as much as a
@@ -171,9 +171,9 @@ class LogDomainScaling {
       column_log_sums(inv_eps);  // t_j = LSE_i((f_i - C_ij) / eps)
       g_.array() = (k_b * eps) * (log_b_ - t_.array());
       if (translate) {
-        const double shift =
-            translation_scale * (log_sum_exp(log_a_ - f_.array() / rho_a) -
-                                 log_sum_exp(log_b_ - g_.array() / rho_b));
+        buf_n_.array() = log_a_ - f_.array() / rho_a;
+        buf_m_.array() = log_b_ - g_.array() / rho_b;
+        const double shift = translation_scale * (log_sum_exp(buf_n_) - log_sum_exp(buf_m_));
         f_.array() += shift;
         g_.array() -= shift;
         t_.array() += shift * inv_eps;

@@ -41,3 +41,7 @@ add_test(NAME cli_invalid_input_exits_2
 add_test(NAME install_and_find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")
+
+# Its own binary: it interposes malloc to count allocations.
+hipbot_test(sweep_allocation_test solvers/sweep_allocation_test.cc)
+target_link_libraries(sweep_allocation_test PRIVATE hipbot::solvers)

@@ -1,0 +1,53 @@
+// Sinkhorn sweeps allocate nothing: the number of heap allocations of a solve does not depend on
+// how many sweeps it runs. Counted by interposing malloc in this test binary (glibc).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstddef>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+extern "C" void* __libc_malloc(std::size_t size);
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+extern "C" void* malloc(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+
+namespace hipbot::solvers {
+namespace {
+
+long allocations_of_solve(const char* solver, const OtProblem& problem, int sweeps,
+                          const std::string& domain) {
+  SolverOptions options;
+  options.max_iter = sweeps;
+  options.tol = 1e-300;  // never met: exactly `sweeps` sweeps
+  options.backend["domain"] = domain;
+  const Solver* s = SolverRegistry::instance().find(solver);
+  s->solve(problem, options);  // warm up lazily initialised state
+  const long before = allocations.load();
+  const OtResult result = s->solve(problem, options);
+  const long count = allocations.load() - before;
+  EXPECT_EQ(result.iterations, sweeps);
+  return count;
+}
+
+TEST(SweepAllocation, NoAllocationPerSweep) {
+  const OtProblem unbalanced = random_points_problem(30, 20, 0.05, 1.0, 3);
+  const OtProblem balanced = random_points_problem(30, 20, 0.05, kInf, 3);
+  for (const std::string domain : {"log", "kernel"}) {
+    SCOPED_TRACE(domain);
+    EXPECT_EQ(allocations_of_solve("sinkhorn_unbalanced", unbalanced, 5, domain),
+              allocations_of_solve("sinkhorn_unbalanced", unbalanced, 50, domain));
+    EXPECT_EQ(allocations_of_solve("sinkhorn_balanced", balanced, 5, domain),
+              allocations_of_solve("sinkhorn_balanced", balanced, 50, domain));
+  }
+  EXPECT_GT(allocations_of_solve("sinkhorn_unbalanced", unbalanced, 5, "log"), 0)
+      << "the counter must see the solve's own allocations";
+}
+
+}  // namespace
+}  // namespace hipbot::solvers
