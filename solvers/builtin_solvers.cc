@@ -10,8 +10,8 @@
 namespace hipbot::solvers {
 
 void register_builtin_solvers(SolverRegistry& registry) {
-  registry.add(std::make_unique<SinkhornUnbalancedSolver>());
-  registry.add(std::make_unique<SinkhornBalancedSolver>());
+  registry.add(std::make_unique<SinkhornSolver>(SinkhornSolver::Variant::kUnbalanced));
+  registry.add(std::make_unique<SinkhornSolver>(SinkhornSolver::Variant::kBalanced));
 #ifdef HIPBOT_HAVE_LEMON
   registry.add(std::make_unique<ExactLpSolver>());
 #else

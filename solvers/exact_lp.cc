@@ -43,11 +43,7 @@ ExactLpSolver::ExactLpSolver()
 void ExactLpSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
                              const SolveClock& clock, OtResult& result) const {
   BackendOptionReader reader(options, name());
-  if (std::string error = reader.finish(); !error.empty()) {
-    result.status = Status::kInvalidInput;
-    result.message = error;
-    return;
-  }
+  if (!accept_backend_options(reader, result)) return;
   if (clock.expired()) {
     result.status = Status::kTimeLimit;
     result.message = "time_limit: the time limit passed before the network simplex started";

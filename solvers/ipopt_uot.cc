@@ -211,11 +211,7 @@ void IpoptUotSolver::do_solve(const OtProblem& problem, const SolverOptions& opt
                               const SolveClock& clock, OtResult& result) const {
   BackendOptionReader reader(options, name());
   const std::string mu_strategy = reader.choice("mu_strategy", "adaptive", {"adaptive", "monotone"});
-  if (std::string error = reader.finish(); !error.empty()) {
-    result.status = Status::kInvalidInput;
-    result.message = error;
-    return;
-  }
+  if (!accept_backend_options(reader, result)) return;
   std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);

@@ -4,14 +4,10 @@
 #include <cstdio>
 #include <utility>
 
+#include "solvers/number_text.h"
+
 namespace hipbot::solvers {
 namespace {
-
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // Message builders: only error paths pay for formatting.
 std::string str(std::string_view text) { return std::string(text); }
@@ -26,10 +22,10 @@ std::string check_prior(const Eigen::VectorXd& w, std::string_view field,
   }
   for (Eigen::Index k = 0; k < w.size(); ++k) {
     if (!std::isfinite(w[k])) {
-      return str(field) + ": entry " + str(k) + " is not finite (" + format_number(w[k]) + ")";
+      return str(field) + ": entry " + str(k) + " is not finite (" + number_text(w[k]) + ")";
     }
     if (w[k] < 0.0) {
-      return str(field) + ": entry " + str(k) + " is negative (" + format_number(w[k]) +
+      return str(field) + ": entry " + str(k) + " is negative (" + number_text(w[k]) +
              "); masses must be >= 0";
     }
   }
@@ -44,7 +40,7 @@ std::string check_potential(const Eigen::VectorXd& p, std::string_view field,
   }
   for (Eigen::Index k = 0; k < p.size(); ++k) {
     if (std::isnan(p[k]) || p[k] == kInf) {
-      return str(field) + ": entry " + str(k) + " is " + format_number(p[k]) +
+      return str(field) + ": entry " + str(k) + " is " + number_text(p[k]) +
              " (finite values, or -inf on a zero-mass entry)";
     }
   }
@@ -73,7 +69,7 @@ std::string OtProblem::validate() const {
       for (Eigen::Index i = 0; i < C.rows(); ++i) {
         if (!std::isfinite(C(i, j))) {
           return "C: entry (" + str(i) + ", " + str(j) + ") is not finite (" +
-                 format_number(C(i, j)) + ")";
+                 number_text(C(i, j)) + ")";
         }
       }
     }
@@ -81,11 +77,11 @@ std::string OtProblem::validate() const {
   if (auto e = check_prior(a, "a", "rows", C.rows()); !e.empty()) return e;
   if (auto e = check_prior(b, "b", "columns", C.cols()); !e.empty()) return e;
   if (!std::isfinite(reg) || reg < 0.0) {
-    return "reg: must be finite and >= 0 (got " + format_number(reg) + ")";
+    return "reg: must be finite and >= 0 (got " + number_text(reg) + ")";
   }
   for (double reg_m : {reg_m_a, reg_m_b}) {
     if (std::isnan(reg_m) || reg_m <= 0.0) {
-      return "reg_m: must be > 0 or inf (got " + format_number(reg_m) + ")";
+      return "reg_m: must be > 0 or inf (got " + number_text(reg_m) + ")";
     }
   }
   if (warm_start) {
@@ -107,8 +103,8 @@ std::optional<ProblemClass> OtProblem::classify(std::string* error) const {
     const double mass_a = a.sum();
     const double mass_b = b.sum();
     if (std::abs(mass_a - mass_b) > kMassTolerance * std::max(mass_a, mass_b)) {
-      *error = "b: total mass " + format_number(mass_b) + " differs from a's total mass " +
-               format_number(mass_a) +
+      *error = "b: total mass " + number_text(mass_b) + " differs from a's total mass " +
+               number_text(mass_a) +
                "; the balanced problem needs equal masses (use a finite reg_m for unequal ones)";
       return std::nullopt;
     }

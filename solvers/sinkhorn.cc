@@ -6,6 +6,8 @@
 #include <sstream>
 #include <utility>
 
+#include "solvers/number_text.h"
+
 namespace hipbot::solvers {
 namespace {
 
@@ -45,13 +47,7 @@ double log_sum_exp(const VectorXd& x) {
   return largest + std::log((x.array() - largest).exp().sum());
 }
 
-// snprintf, not a stream: stream formatting costs a microsecond of locale lookups, as much as a
-// whole policy-blending solve.
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
+std::string short_number(double value) { return number_text(value, 3); }
 
 // Problems at least this large use the kernel-domain path under domain "auto": below it the
 // log-sum-exp sweeps are as fast and K would be rebuilt for few sweeps.
@@ -164,7 +160,7 @@ class LogDomainScaling {
       if (clock_.expired()) {
         result_.status = Status::kTimeLimit;
         result_.message = "time_limit: stopped after " + std::to_string(iterations_) +
-                          " sweeps, residual " + number_text(last_residual_);
+                          " sweeps, residual " + short_number(last_residual_);
         return false;
       }
       f_.array() = (k_a * eps) * (log_a_ - s_.array());
@@ -268,11 +264,11 @@ class LogDomainScaling {
 
   std::string iteration_limit_message() const {
     std::ostringstream message;
-    message << "iteration_limit: residual " << number_text(last_residual_) << " after "
-            << iterations_ << " sweeps (tol " << number_text(options_.tol) << ")";
+    message << "iteration_limit: residual " << short_number(last_residual_) << " after "
+            << iterations_ << " sweeps (tol " << short_number(options_.tol) << ")";
     if (best_residual_iteration_ < iterations_ * 9 / 10) {
       message << "; stalled since sweep " << best_residual_iteration_ << " near "
-              << number_text(best_residual_)
+              << short_number(best_residual_)
               << ", likely the floating-point floor of the residual (about "
                  "(1 + reg_m/reg) * 1e-16 * |f|/reg)";
     }
@@ -313,17 +309,6 @@ class LogDomainScaling {
   int best_residual_iteration_ = 0;
 };
 
-void solve_by_scaling(const OtProblem& problem, const SolverOptions& options,
-                      const SolveClock& clock, const std::string& name, OtResult& result) {
-  BackendOptionReader reader(options, name);
-  const SinkhornSettings settings = SinkhornSettings::read(reader, !problem.balanced());
-  if (std::string error = reader.finish(); !error.empty()) {
-    result.status = Status::kInvalidInput;
-    result.message = error;
-    return;
-  }
-  LogDomainScaling(problem, settings, options, clock, result).run();
-}
 
 Capabilities sinkhorn_capabilities(bool unbalanced) {
   Capabilities caps;
@@ -365,20 +350,18 @@ SinkhornSettings SinkhornSettings::read(BackendOptionReader& reader, bool unbala
   return s;
 }
 
-SinkhornUnbalancedSolver::SinkhornUnbalancedSolver()
-    : Solver("sinkhorn_unbalanced", sinkhorn_capabilities(true)) {}
+SinkhornSolver::SinkhornSolver(Variant variant)
+    : Solver(variant == Variant::kUnbalanced ? "sinkhorn_unbalanced" : "sinkhorn_balanced",
+             sinkhorn_capabilities(variant == Variant::kUnbalanced)),
+      unbalanced_(variant == Variant::kUnbalanced) {}
 
-void SinkhornUnbalancedSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
-                                        const SolveClock& clock, OtResult& result) const {
-  solve_by_scaling(problem, options, clock, name(), result);
-}
-
-SinkhornBalancedSolver::SinkhornBalancedSolver()
-    : Solver("sinkhorn_balanced", sinkhorn_capabilities(false)) {}
-
-void SinkhornBalancedSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
-                                      const SolveClock& clock, OtResult& result) const {
-  solve_by_scaling(problem, options, clock, name(), result);
+void SinkhornSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
+                              const SolveClock& clock, OtResult& result) const {
+  BackendOptionReader reader(options, name());
+  const SinkhornSettings settings = SinkhornSettings::read(reader, unbalanced_);
+  if (accept_backend_options(reader, result)) {
+    LogDomainScaling(problem, settings, options, clock, result).run();
+  }
 }
 
 }  // namespace hipbot::solvers

@@ -45,22 +45,17 @@ struct SinkhornSettings {
   static SinkhornSettings read(BackendOptionReader& reader, bool unbalanced);
 };
 
-class SinkhornUnbalancedSolver final : public Solver {
+// Registered twice: kUnbalanced as "sinkhorn_unbalanced", kBalanced as "sinkhorn_balanced".
+class SinkhornSolver final : public Solver {
  public:
-  SinkhornUnbalancedSolver();
+  enum class Variant { kUnbalanced, kBalanced };
+  explicit SinkhornSolver(Variant variant);
 
  private:
   void do_solve(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
                 OtResult& result) const override;
-};
 
-class SinkhornBalancedSolver final : public Solver {
- public:
-  SinkhornBalancedSolver();
-
- private:
-  void do_solve(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
-                OtResult& result) const override;
+  bool unbalanced_;
 };
 
 }  // namespace hipbot::solvers

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <utility>
+
+#include "solvers/number_text.h"
 
 namespace hipbot::solvers {
 namespace {
-
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // Why `solver` does not take a problem of class `problem_class`, naming the field to change.
 std::string refusal(const std::string& solver, const Capabilities& caps,
@@ -105,6 +100,14 @@ SolveClock::SolveClock(double time_limit_s)
 
 double SolveClock::elapsed_s() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+bool Solver::accept_backend_options(const BackendOptionReader& reader, OtResult& result) {
+  std::string error = reader.finish();
+  if (error.empty()) return true;
+  result.status = Status::kInvalidInput;
+  result.message = std::move(error);
+  return false;
 }
 
 Solver::Solver(std::string name, Capabilities capabilities)

@@ -59,6 +59,10 @@ class Solver {
  protected:
   Solver(std::string name, Capabilities capabilities);
 
+  // For do_solve: true when the reader saw only known, valid keys; otherwise marks the result
+  // invalid_input with the reader's "options.<key>: reason".
+  static bool accept_backend_options(const BackendOptionReader& reader, OtResult& result);
+
  private:
   // Called with a validated problem of an accepted class whose a and b are strictly positive.
   // Fills plan, potentials, status, message, iterations and (when options.trace) trace. A backend

@@ -2,16 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "solvers/number_text.h"
 
 namespace hipbot::solvers {
-namespace {
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-}  // namespace
 
 std::string SolverOptions::validate() const {
   if (max_iter < 1) return "options.max_iter: must be >= 1 (got " + std::to_string(max_iter) + ")";

@@ -24,28 +24,17 @@ void report(benchmark::State& state, const OtResult& r) {
   if (!r.converged()) state.SkipWithError(r.message.c_str());
 }
 
-// Policy-blending shapes (n experts x m agents), reg 0.05, to optimality residual 1e-9.
+// Policy-blending shapes (n experts x m agents), reg 0.05, to optimality residual 1e-9. Third
+// argument 1 = warm: the previous control step's potentials, on a cost matrix perturbed by 1%.
 void BM_TinyBlend(benchmark::State& state) {
-  const OtProblem p = hipbot::solvers::random_uniform_problem(state.range(0), state.range(1), 0.05, 1.0, 42);
-  SolverOptions options;
-  options.tol = 1e-9;
-  OtResult r;
-  for (auto _ : state) {
-    r = solver("sinkhorn_unbalanced").solve(p, options);
-    benchmark::DoNotOptimize(r.plan.data());
-  }
-  report(state, r);
-}
-BENCHMARK(BM_TinyBlend)->Args({8, 1})->Args({12, 2})->Unit(benchmark::kMicrosecond);
-
-// Warm: the previous control step's potentials, on a cost matrix perturbed by 1%.
-void BM_TinyBlendWarm(benchmark::State& state) {
   OtProblem p = hipbot::solvers::random_uniform_problem(state.range(0), state.range(1), 0.05, 1.0, 42);
   SolverOptions options;
   options.tol = 1e-9;
-  const OtResult previous = solver("sinkhorn_unbalanced").solve(p, options);
-  p.C *= 1.01;
-  p.warm_start = previous.potentials;
+  if (state.range(2) == 1) {
+    const OtResult previous = solver("sinkhorn_unbalanced").solve(p, options);
+    p.C *= 1.01;
+    p.warm_start = previous.potentials;
+  }
   OtResult r;
   for (auto _ : state) {
     r = solver("sinkhorn_unbalanced").solve(p, options);
@@ -53,7 +42,10 @@ void BM_TinyBlendWarm(benchmark::State& state) {
   }
   report(state, r);
 }
-BENCHMARK(BM_TinyBlendWarm)->Args({8, 1})->Args({12, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TinyBlend)
+    ->ArgNames({"n", "m", "warm"})
+    ->Args({8, 1, 0})->Args({12, 2, 0})->Args({8, 1, 1})->Args({12, 2, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 // A fixed number of sweeps (second argument), domain chosen automatically. The time per sweep is
 // (T(n, 110) - T(n, 10)) / 100, which cancels the per-solve work (allocation, the first sweep,
