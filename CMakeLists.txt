@@ -18,6 +18,13 @@ include(HipbotDependencies)
 option(HIPBOT_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
 option(HIPBOT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HIPBOT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HIPBOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HIPBOT_SANITIZE)
+  # Whole program, so that Eigen and LEMON templates instantiated in hipbot are checked too.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Flags for hipbot's own targets only (never exported to consumers).
 function(hipbot_target_defaults target)

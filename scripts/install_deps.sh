@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmarks
   python3-numpy python3-matplotlib python3-pot  # side-by-side POT script, plots
+  clang libclang-rt-14-dev  # the AddressSanitizer/UBSan configuration
 )
 
 missing=()

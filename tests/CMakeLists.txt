@@ -37,11 +37,18 @@ add_test(NAME cli_invalid_input_exits_2
   COMMAND sh -c "echo '{\"C\": [[1]], \"a\": [-1], \"b\": [1], \"solver\": \"exact_lp\"}' | \"$0\" solve -; test $? -eq 2"
           ${HIPBOT_CLI})
 
-# find_package(hipbot) from outside, against an installed copy.
-add_test(NAME install_and_find_package
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")
+# find_package(hipbot) from outside, against an installed copy. Not in the sanitizer build: the
+# consumer would need the sanitizer runtime too, and the plain build covers installation.
+if(NOT HIPBOT_SANITIZE)
+  add_test(NAME install_and_find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")
+endif()
 
-# Its own binary: it interposes malloc to count allocations.
-hipbot_test(sweep_allocation_test solvers/sweep_allocation_test.cc)
-target_link_libraries(sweep_allocation_test PRIVATE hipbot::solvers)
+# Its own binary: it interposes malloc to count allocations, which AddressSanitizer owns.
+if(NOT HIPBOT_SANITIZE)
+  hipbot_test(sweep_allocation_test solvers/sweep_allocation_test.cc)
+  target_link_libraries(sweep_allocation_test PRIVATE hipbot::solvers)
+else()
+  message(STATUS "hipbot: sweep_allocation_test left out of the sanitizer build (it replaces malloc)")
+endif()
