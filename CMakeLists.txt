@@ -35,6 +35,7 @@ function(hipbot_target_defaults target)
 endfunction()
 
 add_subdirectory(solvers)
+add_subdirectory(experts)
 add_subdirectory(experiments)
 
 if(HIPBOT_BUILD_TESTS)

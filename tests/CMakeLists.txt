@@ -52,3 +52,6 @@ if(NOT HIPBOT_SANITIZE)
 else()
   message(STATUS "hipbot: sweep_allocation_test left out of the sanitizer build (it replaces malloc)")
 endif()
+
+hipbot_test(experts_test experts/rmp_test.cc)
+target_link_libraries(experts_test PRIVATE hipbot::experts)
