@@ -3,11 +3,11 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS hipbot_solvers hipbot_experts hipbot_experiments EXPORT hipbotTargets
+install(TARGETS hipbot_solvers hipbot_experts hipbot_envs hipbot_blending hipbot_experiments EXPORT hipbotTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS hipbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(module solvers experts experiments)
+foreach(module solvers experts envs blending experiments)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hipbot/${module}
           FILES_MATCHING PATTERN "*.h" PATTERN "bench" EXCLUDE)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/planar_run.h"
 #include "experiments/solve_json.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
@@ -88,7 +89,52 @@ int main(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "Every solver on a fixed set of seeded problems");
   compare->add_option("--seed", seed, "seed of the random problems");
 
+  hipbot::experiments::PlanarRunSpec run_spec;
+  bool run_json = false;
+  std::string mode = "sync";
+  double latency_ms = -1.0;
+  auto* run = app.add_subcommand("run", "One episode in a planar world");
+  run->add_option("--env", run_spec.env, "box or maze")->check(CLI::IsMember({"box", "maze"}));
+  run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
+  run->add_option("--obstacles", run_spec.obstacles, "maze: number of obstacles")->check(CLI::Range(0, 200));
+  run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);
+  run->add_option("--obstacle-accel", run_spec.obstacle_accel, "px/s^2 Brownian acceleration (maze)")->check(CLI::NonNegativeNumber);
+  run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi");
+  run->add_option("--solver", run_spec.solver, "OT solver of hipbot");
+  run->add_option("--horizon", run_spec.horizon, "rollout steps")->check(CLI::Range(1, 1000));
+  run->add_option("--seed", run_spec.seed, "world and sampler seed");
+  run->add_option("--mode", mode, "sync or async-sim")->check(CLI::IsMember({"sync", "async-sim"}));
+  run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));
+  run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
+  run->add_flag("--json", run_json, "metrics as one JSON line");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*run) {
+    run_spec.episode.mode = *hipbot::blending::execution_mode_from_string(mode);
+    if (latency_ms >= 0.0) {
+      run_spec.episode.latency.kind = hipbot::blending::LatencyModel::Kind::kFixed;
+      run_spec.episode.latency.fixed_s = latency_ms * 1e-3;
+    }
+    run_spec.episode.record_trajectory = !run_spec.trajectory_csv.empty();
+    try {
+      const auto result = hipbot::experiments::run_planar_episode(run_spec);
+      if (!run_spec.trajectory_csv.empty()) {
+        hipbot::experiments::write_trajectory_csv(result, run_spec.trajectory_csv);
+      }
+      if (run_json) {
+        std::cout << hipbot::experiments::metrics_json(run_spec, result.metrics) << '\n';
+      } else {
+        hipbot::experiments::print_metrics(run_spec, result.metrics, std::cout);
+      }
+    } catch (const std::invalid_argument& error) {
+      std::cerr << error.what() << '\n';
+      return 2;
+    }
+    return 0;
+  }
 
   if (*solve) {
     if (solve_file == "-") {

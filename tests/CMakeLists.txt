@@ -55,3 +55,9 @@ endif()
 
 hipbot_test(experts_test experts/rmp_test.cc)
 target_link_libraries(experts_test PRIVATE hipbot::experts)
+
+hipbot_test(envs_test envs/planar_world_test.cc)
+target_link_libraries(envs_test PRIVATE hipbot::envs)
+
+hipbot_test(blending_test blending/closed_loop_test.cc)
+target_link_libraries(blending_test PRIVATE hipbot::blending)

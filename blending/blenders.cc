@@ -1,0 +1,191 @@
+#include "blending/blenders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+
+#include "solvers/solver_registry.h"
+
+namespace hipbot::blending {
+
+std::string_view to_string(CostNormalisation normalisation) {
+  switch (normalisation) {
+    case CostNormalisation::kNone: return "none";
+    case CostNormalisation::kSubtractMin: return "subtract_min";
+    case CostNormalisation::kDivideMax: return "divide_max";
+  }
+  return "unknown";
+}
+
+std::optional<CostNormalisation> cost_normalisation_from_string(std::string_view text) {
+  for (auto n : {CostNormalisation::kNone, CostNormalisation::kSubtractMin, CostNormalisation::kDivideMax}) {
+    if (to_string(n) == text) return n;
+  }
+  return std::nullopt;
+}
+
+Eigen::MatrixXd FixedBlender::plan(const PlanningState&, const Eigen::MatrixXd& current) {
+  return Eigen::MatrixXd::Ones(current.rows(), current.cols());
+}
+
+OtBlender::OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
+    : evaluator_(evaluator), options_(std::move(options)) {}
+
+Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
+  last_costs_ = evaluator_.cost_matrix(state, current);
+  Eigen::MatrixXd C = last_costs_;
+  switch (options_.normalisation) {
+    case CostNormalisation::kNone: break;
+    case CostNormalisation::kSubtractMin: C.array() -= C.minCoeff(); break;
+    case CostNormalisation::kDivideMax:
+      if (C.maxCoeff() > 0.0) C /= C.maxCoeff();
+      break;
+  }
+  problem_.C = std::move(C);
+  problem_.a = Eigen::VectorXd::Constant(problem_.C.rows(), options_.expert_prior);
+  problem_.b = Eigen::VectorXd::Constant(problem_.C.cols(), options_.agent_prior);
+  problem_.reg = options_.reg;
+  problem_.reg_m_a = problem_.reg_m_b = options_.reg_m;
+  // The previous step's potentials are a good start while the expert set is the same.
+  problem_.warm_start.reset();
+  if (warm_ && warm_->f.size() == problem_.C.rows() && warm_->g.size() == problem_.C.cols()) {
+    problem_.warm_start = warm_;
+  }
+  const solvers::OtResult result =
+      solvers::SolverRegistry::instance().solve(options_.solver, problem_);
+  const bool usable = result.plan.size() > 0 && (result.status == solvers::Status::kConverged ||
+                                                  result.status == solvers::Status::kIterationLimit ||
+                                                  result.status == solvers::Status::kTimeLimit);
+  if (!usable) {
+    status_ = std::string(to_string(result.status)) + ": " + result.message;
+    return current;
+  }
+  status_ = result.converged() ? "ok" : std::string(to_string(result.status));
+  warm_ = result.potentials;
+  return result.plan;
+}
+
+CemBlender::CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
+    : evaluator_(evaluator), options_(std::move(options)), rng_(options_.seed) {}
+
+Eigen::VectorXd CemBlender::sample(const Eigen::VectorXd& mean, double spread) {
+  const Eigen::Index n = mean.size();
+  Eigen::VectorXd beta(n);
+  if (spread == 0.0) return mean;  // point mass
+  if (options_.distribution == BlenderOptions::Distribution::kDirichlet) {
+    const double concentration = 1.0 / spread;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      std::gamma_distribution<double> gamma(std::max(concentration * mean[i], 1e-6), 1.0);
+      beta[i] = gamma(rng_);
+    }
+    const double total = beta.sum();
+    return total > 0.0 ? Eigen::VectorXd(beta / total) : mean;
+  }
+  std::normal_distribution<double> normal(0.0, spread);
+  for (Eigen::Index i = 0; i < n; ++i) beta[i] = mean[i] * std::exp(normal(rng_));
+  return beta;
+}
+
+Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
+  const int n = evaluator_.experts(state);
+  const bool dirichlet = options_.distribution == BlenderOptions::Distribution::kDirichlet;
+  if (mean_.size() != n) {
+    mean_ = dirichlet ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd::Ones(n);
+  }
+  double spread = options_.initial_spread;
+  const int population = std::max(1, options_.population);
+  const int elites = std::clamp(options_.elites, 1, population);
+  std::vector<Eigen::VectorXd> samples(static_cast<size_t>(population));
+  std::vector<double> costs(static_cast<size_t>(population));
+  std::vector<int> order(static_cast<size_t>(population));
+  for (int iteration = 0; iteration < options_.iterations; ++iteration) {
+    for (int k = 0; k < population; ++k) {
+      samples[k] = sample(mean_, spread);
+      costs[k] = evaluator_.blended_cost(state, samples[k]);
+    }
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + elites, order.end(),
+                      [&](int x, int y) { return costs[x] < costs[y]; });
+    // Refit: the elites' mean, and their spread, floored.
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero(n);
+    for (int e = 0; e < elites; ++e) {
+      mean += dirichlet ? samples[order[e]] : Eigen::VectorXd(samples[order[e]].array().log());
+    }
+    mean /= elites;
+    double fitted = 0.0;
+    if (elites > 1) {
+      if (dirichlet) {
+        // Var(beta_i) = mu_i (1 - mu_i) / (concentration + 1), summed over i.
+        double variance = 0.0;
+        for (int e = 0; e < elites; ++e) variance += (samples[order[e]] - mean).squaredNorm();
+        variance /= (elites - 1);
+        const double spread_of_mean = (mean.array() * (1.0 - mean.array())).sum();
+        fitted = variance > 0.0 ? variance / std::max(spread_of_mean - variance, 1e-12) : 0.0;
+      } else {
+        double variance = 0.0;
+        for (int e = 0; e < elites; ++e) {
+          variance += (samples[order[e]].array().log().matrix() - mean).squaredNorm();
+        }
+        fitted = std::sqrt(variance / ((elites - 1) * n));
+      }
+    }
+    spread = std::max(fitted, options_.spread_floor);
+    mean_ = dirichlet ? mean : Eigen::VectorXd(mean.array().exp());
+  }
+  last_cost_ = evaluator_.blended_cost(state, mean_);
+  status_ = "ok";
+  (void)current;
+  return mean_;
+}
+
+namespace {
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<std::string, BlenderFactory>& registry() {
+  static std::map<std::string, BlenderFactory> factories{
+      {"rmpflow", [](const PlanarRolloutEvaluator&, const BlenderOptions&) {
+         return std::unique_ptr<Blender>(new FixedBlender());
+       }},
+      {"hipbot", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
+         return std::unique_ptr<Blender>(new OtBlender(e, o));
+       }},
+      {"hipbi", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
+         return std::unique_ptr<Blender>(new CemBlender(e, o));
+       }},
+  };
+  return factories;
+}
+}  // namespace
+
+std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRolloutEvaluator& evaluator,
+                                      const BlenderOptions& options) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [key, factory] : registry()) known += (known.empty() ? "" : ", ") + key;
+    throw std::invalid_argument("method: unknown blender '" + name + "' (known: " + known + ")");
+  }
+  return it->second(evaluator, options);
+}
+
+std::vector<std::string> blender_names() {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  std::vector<std::string> names;
+  for (const auto& [key, factory] : registry()) names.push_back(key);
+  return names;
+}
+
+void register_blender(const std::string& name, BlenderFactory factory) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  if (!registry().emplace(name, std::move(factory)).second) {
+    throw std::invalid_argument("register_blender: '" + name + "' is already registered");
+  }
+}
+
+}  // namespace hipbot::blending

@@ -1,0 +1,108 @@
+#pragma once
+// Blenders turn what the planner sees into temperatures beta (n experts x m agents).
+//   rmpflow  FixedBlender: all beta = 1 (myopic RMPflow).
+//   hipbot   OtBlender: beta = the UOT plan of the rollout cost matrix, any registered solver.
+//   hipbi    CemBlender: cross-entropy search over beta scored by blended_cost (HiPBI-style).
+// Blenders are registered by name; experiments pick them by name.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "blending/rollout_evaluator.h"
+#include "solvers/ot_problem.h"
+
+namespace hipbot::blending {
+
+enum class CostNormalisation {
+  kNone,         // the paper: C as rolled out, in px
+  kSubtractMin,  // C - min C (only rescales beta for one agent; keeps exp(-C/reg) representable)
+  kDivideMax,    // C / max C (costs in [0, 1]: reg becomes relative)
+};
+std::string_view to_string(CostNormalisation normalisation);
+std::optional<CostNormalisation> cost_normalisation_from_string(std::string_view text);
+
+struct BlenderOptions {
+  // hipbot
+  std::string solver = "sinkhorn_unbalanced";
+  double reg = 3.0;    // lambda, in the units of the (normalised) cost
+  double reg_m = 1.0;  // lambda_KL
+  double expert_prior = 1.0;  // every entry of a (paper: n)
+  double agent_prior = 1.0;   // every entry of b (paper: m)
+  CostNormalisation normalisation = CostNormalisation::kNone;
+  // hipbi
+  enum class Distribution { kDirichlet, kLogNormal } distribution = Distribution::kDirichlet;
+  int population = 30;
+  int elites = 6;
+  int iterations = 3;
+  double initial_spread = 1.0;  // Dirichlet: 1 / concentration; log-normal: std of log beta
+  double spread_floor = 0.02;   // lower bound on the refitted spread; 0 allows a point mass
+  std::uint64_t seed = 0;
+};
+
+class Blender {
+ public:
+  virtual ~Blender() = default;
+  // Temperatures for `state`; `current` is the beta in force (warm starts). Not thread-safe:
+  // a blender keeps its own warm-start state.
+  virtual Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) = 0;
+  // Status of the last plan ("ok", or why it fell back to `current`).
+  virtual const std::string& last_status() const = 0;
+};
+
+class FixedBlender final : public Blender {
+ public:
+  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  const std::string& last_status() const override { return status_; }
+
+ private:
+  std::string status_ = "ok";
+};
+
+class OtBlender final : public Blender {
+ public:
+  OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
+  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  const std::string& last_status() const override { return status_; }
+  const Eigen::MatrixXd& last_cost_matrix() const { return last_costs_; }
+
+ private:
+  const PlanarRolloutEvaluator& evaluator_;
+  BlenderOptions options_;
+  solvers::OtProblem problem_;
+  std::optional<solvers::Potentials> warm_;
+  Eigen::MatrixXd last_costs_;
+  std::string status_ = "ok";
+};
+
+class CemBlender final : public Blender {
+ public:
+  CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
+  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  const std::string& last_status() const override { return status_; }
+  // blended_cost of the returned beta, as scored in the last plan.
+  double last_cost() const { return last_cost_; }
+
+ private:
+  Eigen::VectorXd sample(const Eigen::VectorXd& mean, double spread);
+  const PlanarRolloutEvaluator& evaluator_;
+  BlenderOptions options_;
+  std::mt19937_64 rng_;
+  Eigen::VectorXd mean_;  // warm start: the last plan's mean (Dirichlet: on the simplex)
+  double last_cost_ = 0.0;
+  std::string status_ = "ok";
+};
+
+using BlenderFactory = std::function<std::unique_ptr<Blender>(const PlanarRolloutEvaluator&,
+                                                              const BlenderOptions&)>;
+// Built-ins: rmpflow, hipbot, hipbi. Throws std::invalid_argument for an unknown name, listing
+// the known ones.
+std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRolloutEvaluator& evaluator,
+                                      const BlenderOptions& options);
+std::vector<std::string> blender_names();
+void register_blender(const std::string& name, BlenderFactory factory);
+
+}  // namespace hipbot::blending

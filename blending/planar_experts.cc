@@ -1,0 +1,105 @@
+#include "blending/planar_experts.h"
+
+#include <cmath>
+
+#include "experts/distance_field.h"
+#include "experts/task_maps.h"
+
+namespace hipbot::blending {
+namespace {
+
+using experts::ConfigRmp;
+using experts::ConfigVector;
+
+// One planar obstacle as a distance field in internal units.
+class ObstacleField final : public experts::DistanceField {
+ public:
+  ObstacleField(const envs::PlanarObstacle& obstacle, double unit) : obstacle_(obstacle), unit_(unit) {}
+  experts::DistanceSample sample(const ConfigVector& p, const ConfigVector& v) const override {
+    const envs::PlanarDistance d =
+        envs::signed_distance(obstacle_, envs::Vec2(p[0], p[1]) * unit_, envs::Vec2(v[0], v[1]) * unit_);
+    experts::DistanceSample s;
+    s.distance = d.distance / unit_;
+    s.gradient = d.gradient;
+    // d_u(p) = d_px(unit p) / unit, so H_u v_u = unit H_px v_u = H_px v_px.
+    s.curvature = d.curvature;
+    return s;
+  }
+
+ private:
+  const envs::PlanarObstacle& obstacle_;
+  double unit_;
+};
+
+ConfigVector as_config(const envs::Vec2& v) { return ConfigVector(v); }
+
+}  // namespace
+
+ConfigRmp PlanarExpertBank::expert_rmp(int i, const envs::Vec2& q_px, const envs::Vec2& qdot_px,
+                                       const envs::Vec2& goal_px,
+                                       const std::vector<envs::PlanarObstacle>& obstacles,
+                                       double robot_radius) const {
+  const double unit = params_.length_unit;
+  const ConfigVector q = as_config(q_px / unit);
+  const ConfigVector qdot = as_config(qdot_px / unit);
+  const ConfigVector goal = as_config(goal_px / unit);
+  ConfigRmp rmp(2);
+  switch (i) {
+    case static_cast<int>(PlanarExpert::kGoal): {
+      const experts::TaskState task = experts::translation_task(q, qdot, goal);
+      experts::add_pullback(task, experts::goal_attractor(task.x, task.xdot, params_.goal), 1.0, rmp);
+      return rmp;
+    }
+    case static_cast<int>(PlanarExpert::kDamper): {
+      const experts::TaskState task = experts::translation_task(q, qdot, q);
+      experts::add_pullback(task, experts::damper(task.xdot, params_.damper), 1.0, rmp);
+      return rmp;
+    }
+    case static_cast<int>(PlanarExpert::kCurlLeft):
+    case static_cast<int>(PlanarExpert::kCurlRight): {
+      const ConfigVector to_goal = goal - q;
+      const double distance = to_goal.norm();
+      if (distance == 0.0) return rmp;
+      // Normal of the goal potential's gradient, turning left or right.
+      const double turn = i == static_cast<int>(PlanarExpert::kCurlLeft) ? 1.0 : -1.0;
+      const ConfigVector n = turn * (ConfigVector(2) << -to_goal[1], to_goal[0]).finished() / distance;
+      const experts::TaskState task = experts::direction_task(q, qdot, n, goal);
+      experts::add_pullback(task, experts::curl(distance, task.xdot[0], params_.curl), 1.0, rmp);
+      return rmp;
+    }
+    default: {
+      const ObstacleField field(obstacles.at(static_cast<size_t>(i) - 4), unit);
+      const experts::TaskState task = experts::distance_task(q, qdot, field, robot_radius / unit, 1.0);
+      experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params_.collision),
+                            1.0, rmp);
+      return rmp;
+    }
+  }
+}
+
+envs::Vec2 PlanarExpertBank::action(const Eigen::VectorXd& beta, const envs::Vec2& q,
+                                    const envs::Vec2& qdot, const envs::Vec2& goal,
+                                    const std::vector<envs::PlanarObstacle>& obstacles,
+                                    double robot_radius, experts::ResolveReport* report) const {
+  ConfigRmp blended(2);
+  const int n = experts(static_cast<int>(obstacles.size()));
+  for (int i = 0; i < n; ++i) {
+    if (beta[i] == 0.0) continue;
+    const ConfigRmp rmp = expert_rmp(i, q, qdot, goal, obstacles, robot_radius);
+    blended.f += beta[i] * rmp.f;
+    blended.M += beta[i] * rmp.M;
+  }
+  const ConfigVector a = experts::resolve(blended, params_.resolve_cutoff, report);
+  return envs::Vec2(a[0], a[1]) * params_.length_unit;
+}
+
+envs::Vec2 PlanarExpertBank::expert_action(int i, const envs::Vec2& q, const envs::Vec2& qdot,
+                                           const envs::Vec2& goal,
+                                           const std::vector<envs::PlanarObstacle>& obstacles,
+                                           double robot_radius) const {
+  const ConfigVector a =
+      experts::resolve(expert_rmp(i, q, qdot, goal, obstacles, robot_radius), params_.resolve_cutoff);
+  return envs::Vec2(a[0], a[1]) * params_.length_unit;
+}
+
+}  // namespace hipbot::blending

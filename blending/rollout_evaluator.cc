@@ -1,0 +1,86 @@
+#include "blending/rollout_evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hipbot::blending {
+
+std::string_view to_string(RolloutPolicy policy) {
+  return policy == RolloutPolicy::kIndividual ? "individual" : "emphasised";
+}
+
+std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text) {
+  if (text == "individual") return RolloutPolicy::kIndividual;
+  if (text == "emphasised") return RolloutPolicy::kEmphasised;
+  return std::nullopt;
+}
+
+PlanningState snapshot(const envs::PlanarWorld& world) {
+  return PlanningState{world.state().q, world.state().qdot, world.goal(), world.obstacles()};
+}
+
+PlanarRolloutEvaluator::PlanarRolloutEvaluator(const PlanarExpertBank& bank,
+                                               envs::PlanarWorldConfig world,
+                                               RolloutCostParams params)
+    : bank_(bank), world_(world), params_(params) {}
+
+template <typename Policy>
+double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&& policy) const {
+  envs::Vec2 q = state.q, qdot = state.qdot;
+  std::vector<envs::PlanarObstacle> predicted = state.obstacles;  // moved in place each step
+  const double dt = world_.dt;
+  const double r = world_.robot_radius;
+  const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
+  double cost = 0.0;
+  for (int t = 1; t <= params_.horizon; ++t) {
+    const envs::Vec2 a = policy(q, qdot, predicted);
+    qdot += a * dt;
+    q += qdot * dt;
+    for (size_t k = 0; k < predicted.size(); ++k) {
+      predicted[k].centre = state.obstacles[k].centre + state.obstacles[k].velocity * (t * dt);
+    }
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const envs::PlanarObstacle& o : predicted) {
+      clearance = std::min(clearance, envs::signed_distance(o, q, envs::Vec2::Zero()).distance - r);
+    }
+    const double clipped = std::max(clearance, 0.0);
+    cost += params_.goal_weight * (q - state.goal).norm() +
+            params_.collision_weight * std::exp(-clipped * clipped * inv_two_l2);
+  }
+  return cost / params_.horizon;
+}
+
+Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
+                                                    const Eigen::MatrixXd& current_beta) const {
+  const int n = experts(state);
+  const double r = world_.robot_radius;
+  Eigen::MatrixXd C(n, 1);
+  for (int i = 0; i < n; ++i) {
+    if (params_.policy == RolloutPolicy::kIndividual) {
+      C(i, 0) = rollout_cost(state, [&](const envs::Vec2& q, const envs::Vec2& qdot,
+                                        const std::vector<envs::PlanarObstacle>& obstacles) {
+        return bank_.expert_action(i, q, qdot, state.goal, obstacles, r);
+      });
+    } else {
+      Eigen::VectorXd beta = current_beta.col(0);
+      beta[i] *= params_.emphasis;
+      C(i, 0) = rollout_cost(state, [&](const envs::Vec2& q, const envs::Vec2& qdot,
+                                        const std::vector<envs::PlanarObstacle>& obstacles) {
+        return bank_.action(beta, q, qdot, state.goal, obstacles, r);
+      });
+    }
+  }
+  return C;
+}
+
+double PlanarRolloutEvaluator::blended_cost(const PlanningState& state,
+                                            const Eigen::MatrixXd& beta) const {
+  const Eigen::VectorXd column = beta.col(0);
+  return rollout_cost(state, [&](const envs::Vec2& q, const envs::Vec2& qdot,
+                                 const std::vector<envs::PlanarObstacle>& obstacles) {
+    return bank_.action(column, q, qdot, state.goal, obstacles, world_.robot_radius);
+  });
+}
+
+}  // namespace hipbot::blending

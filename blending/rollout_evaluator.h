@@ -1,0 +1,70 @@
+#pragma once
+// The HiPBOT planner's view of the future (paper eq. cost_matrix; design.md section 4).
+//
+// cost_matrix: one rollout of h steps per (expert i, agent j) under the world's prediction model
+// (the robot's own double integrator; obstacles at constant velocity), scored by
+//   C_ij = (1/h) sum_{t=1..h} [ w_g |q_t - goal| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
+// clearance = signed distance of the robot's surface to the nearest obstacle (px). The paper's
+// exp(-SDF^2 / 2l^2) falls again inside an obstacle; clipping at 0 makes penetration cost the
+// full w_c.
+// blended_cost: one rollout of the policy blended with beta, scored by the same terms.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+#include <string>
+#include <vector>
+
+#include "blending/planar_experts.h"
+#include "envs/planar_world.h"
+
+namespace hipbot::blending {
+
+enum class RolloutPolicy {
+  kIndividual,  // follow expert i alone (the paper: "shoots individual experts")
+  kEmphasised,  // the current blend with expert i's temperature multiplied by `emphasis`
+};
+std::string_view to_string(RolloutPolicy policy);
+std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text);
+
+struct RolloutCostParams {
+  int horizon = 10;          // h, steps of the world's dt
+  double goal_weight = 1.0;  // w_g, per px
+  double collision_weight = 100.0;  // w_c
+  double collision_length = 20.0;   // l, px
+  RolloutPolicy policy = RolloutPolicy::kIndividual;
+  double emphasis = 10.0;
+};
+
+// A snapshot of what the planner sees: the robot's state, the goal, the obstacles now.
+struct PlanningState {
+  envs::Vec2 q, qdot, goal;
+  std::vector<envs::PlanarObstacle> obstacles;
+};
+PlanningState snapshot(const envs::PlanarWorld& world);
+
+class PlanarRolloutEvaluator {
+ public:
+  PlanarRolloutEvaluator(const PlanarExpertBank& bank, envs::PlanarWorldConfig world,
+                         RolloutCostParams params);
+
+  const RolloutCostParams& params() const { return params_; }
+  int experts(const PlanningState& s) const { return bank_.experts(static_cast<int>(s.obstacles.size())); }
+
+  // n x 1 cost matrix (m = 1 agent in the planar worlds). `current_beta` is used by the
+  // kEmphasised policy only.
+  Eigen::MatrixXd cost_matrix(const PlanningState& state, const Eigen::MatrixXd& current_beta) const;
+
+  // Cost of one rollout of the policy blended with beta (n x 1).
+  double blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta) const;
+
+ private:
+  template <typename Policy>
+  double rollout_cost(const PlanningState& state, Policy&& policy) const;
+
+  const PlanarExpertBank& bank_;
+  envs::PlanarWorldConfig world_;
+  RolloutCostParams params_;
+};
+
+}  // namespace hipbot::blending

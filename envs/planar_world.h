@@ -1,0 +1,113 @@
+#pragma once
+// The planar worlds of the HiPBOT paper (section 4.1): a point robot of radius r among circular
+// or box obstacles, in pixels (the paper's unit: start to goal is a few hundred px).
+//
+// Robot: double integrator, qdot += a dt, q += qdot dt (semi-implicit Euler).
+// Obstacles: true motion by Euler integration of their velocity, plus (optionally) a Brownian
+// acceleration: velocity += N(0, accel_noise^2 dt) per axis and step. The prediction model that
+// rollouts use is constant velocity from the current state.
+// An episode does not end at a collision: collision steps are counted (in_collision()).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace hipbot::envs {
+
+using Vec2 = Eigen::Vector2d;
+
+struct PlanarObstacle {
+  enum class Shape { kCircle, kBox };
+  Shape shape = Shape::kCircle;
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;                // circle
+  Vec2 half_size = Vec2::Zero();      // box: half width, half height
+  Vec2 velocity = Vec2::Zero();       // px/s
+
+  // Where the constant-velocity model puts it after `seconds`.
+  PlanarObstacle predicted(double seconds) const;
+};
+
+// Signed distance (px) from p to the obstacle's surface, negative inside; its gradient; and the
+// Hessian applied to v (zero on flat box faces; a box corner curves like a point).
+struct PlanarDistance {
+  double distance = 0.0;
+  Vec2 gradient = Vec2::Zero();
+  Vec2 curvature = Vec2::Zero();
+};
+PlanarDistance signed_distance(const PlanarObstacle& obstacle, const Vec2& p, const Vec2& v);
+
+struct PlanarWorldConfig {
+  double width = 500.0;            // px
+  double height = 500.0;           // px
+  double robot_radius = 10.0;      // px
+  double dt = 0.05;                // s
+  int max_steps = 500;
+  double goal_tolerance = 25.0;    // px: reached when |q - goal| <= this
+  double obstacle_accel_noise = 0.0;  // px/s^2, std of the Brownian acceleration of obstacles
+};
+
+struct PlanarState {
+  Vec2 q = Vec2::Zero();
+  Vec2 qdot = Vec2::Zero();
+  double time = 0.0;
+  int step = 0;
+};
+
+class PlanarWorld {
+ public:
+  PlanarWorld(PlanarWorldConfig config, Vec2 start, Vec2 goal, std::vector<PlanarObstacle> obstacles,
+              std::uint64_t noise_seed);
+
+  const PlanarWorldConfig& config() const { return config_; }
+  const PlanarState& state() const { return state_; }
+  const Vec2& start() const { return start_; }
+  const Vec2& goal() const { return goal_; }
+  const std::vector<PlanarObstacle>& obstacles() const { return obstacles_; }
+
+  // Advances the robot by acceleration a (px/s^2) and the obstacles by their true motion.
+  void step(const Vec2& acceleration);
+
+  // Smallest signed distance from the robot's surface to any obstacle (px); +inf without any.
+  double clearance() const { return clearance_at(state_.q, obstacles_); }
+  bool in_collision() const { return clearance() < 0.0; }
+  bool reached_goal() const { return (state_.q - goal_).norm() <= config_.goal_tolerance; }
+  bool out_of_steps() const { return state_.step >= config_.max_steps; }
+
+  // Clearance of a robot at q among `obstacles` (px).
+  double clearance_at(const Vec2& q, const std::vector<PlanarObstacle>& obstacles) const;
+
+ private:
+  PlanarWorldConfig config_;
+  Vec2 start_, goal_;
+  std::vector<PlanarObstacle> obstacles_;
+  PlanarState state_;
+  std::mt19937_64 noise_;
+};
+
+// The box world: one box between start and goal; the start is left or right of it (chosen by the
+// seed) so that the straight line is blocked and RMPflow stops in front of the box.
+struct BoxWorldConfig {
+  PlanarWorldConfig world;
+  Vec2 box_size{80.0, 120.0};         // px
+  double start_offset = 170.0;        // px from the box centre, along x
+  double goal_offset = 135.0;         // px from the box centre, on the other side
+  double lateral_jitter = 30.0;       // px: start and goal y are centre +- up to this
+  double box_speed = 0.0;             // px/s, dynamic box (direction drawn from the seed)
+};
+PlanarWorld make_box_world(const BoxWorldConfig& config, std::uint64_t seed);
+
+// The maze world: K circular obstacles sampled in the region between a random start and goal.
+struct MazeWorldConfig {
+  PlanarWorldConfig world;
+  int obstacles = 15;
+  double min_radius = 10.0;           // px
+  double max_radius = 20.0;           // px
+  double start_goal_distance = 300.0; // px
+  double clear_radius = 40.0;         // px kept free around start and goal
+  double obstacle_speed = 0.0;        // px/s, each obstacle a random direction
+};
+PlanarWorld make_maze_world(const MazeWorldConfig& config, std::uint64_t seed);
+
+}  // namespace hipbot::envs

@@ -1,0 +1,91 @@
+#include "experiments/planar_run.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+
+#include "solvers/solver_registry.h"
+
+namespace hipbot::experiments {
+
+blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
+  envs::PlanarWorld world = [&] {
+    if (spec.env == "box") {
+      envs::BoxWorldConfig config;
+      config.box_speed = spec.dynamic ? spec.obstacle_speed : 0.0;
+      return envs::make_box_world(config, spec.seed);
+    }
+    if (spec.env == "maze") {
+      envs::MazeWorldConfig config;
+      config.obstacles = spec.obstacles;
+      config.obstacle_speed = spec.dynamic ? spec.obstacle_speed : 0.0;
+      config.world.obstacle_accel_noise = spec.dynamic ? spec.obstacle_accel : 0.0;
+      return envs::make_maze_world(config, spec.seed);
+    }
+    throw std::invalid_argument("env: unknown world '" + spec.env + "' (known: box, maze)");
+  }();
+  if (spec.method == "hipbot" && solvers::SolverRegistry::instance().find(spec.solver) == nullptr) {
+    throw std::invalid_argument("solver: unknown or unavailable solver '" + spec.solver + "'");
+  }
+  const blending::PlanarExpertBank bank(spec.experts);
+  blending::RolloutCostParams cost;
+  cost.horizon = spec.horizon;
+  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
+  blending::BlenderOptions options = spec.blender;
+  options.solver = spec.solver;
+  options.seed = spec.seed;
+  std::unique_ptr<blending::Blender> blender = blending::make_blender(spec.method, evaluator, options);
+  return blending::run_episode(world, bank, *blender, spec.episode);
+}
+
+std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m) {
+  const bool planned = spec.method != "rmpflow";
+  nlohmann::json j{{"env", spec.env},
+                   {"dynamic", spec.dynamic},
+                   {"mode", std::string(blending::to_string(spec.episode.mode))},
+                   {"method", spec.method},
+                   {"solver", spec.method == "hipbot" ? nlohmann::json(spec.solver) : nlohmann::json()},
+                   {"horizon", planned ? nlohmann::json(spec.horizon) : nlohmann::json()},
+                   {"seed", spec.seed},
+                   {"success", m.success},
+                   {"reached", m.reached},
+                   {"safe", m.safe},
+                   {"collisions", m.collisions},
+                   {"d2g", m.d2g},
+                   {"steps", m.steps},
+                   {"planning_hz", m.planning_hz},
+                   {"latency_mean_ms", m.latency_mean_ms},
+                   {"latency_p95_ms", m.latency_p95_ms}};
+  return j.dump();
+}
+
+void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out) {
+  out << spec.env << (spec.dynamic ? " (dynamic)" : " (static)") << ", " << spec.method;
+  if (spec.method == "hipbot") out << " [" << spec.solver << "]";
+  if (spec.method != "rmpflow") out << ", h = " << spec.horizon;
+  out << ", seed " << spec.seed << ", " << blending::to_string(spec.episode.mode) << '\n'
+      << "  SUC " << (m.success ? "yes" : "no") << "  reached " << (m.reached ? "yes" : "no")
+      << "  SAFE " << (m.safe ? "yes" : "no") << " (" << m.collisions << " collision steps)\n"
+      << "  D2G " << m.d2g << " px  TS " << m.steps << " steps\n"
+      << "  planning: " << m.plans << " plans, " << m.planning_hz << " Hz, latency mean "
+      << m.latency_mean_ms << " ms, p95 " << m.latency_p95_ms << " ms\n";
+}
+
+void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::invalid_argument("trajectory: cannot write '" + path + "'");
+  out << "step,time,x,y,vx,vy,obstacles\n";
+  out.precision(10);
+  for (const auto& p : result.trajectory) {
+    out << p.step << ',' << p.time << ',' << p.q.x() << ',' << p.q.y() << ',' << p.qdot.x() << ','
+        << p.qdot.y() << ',';
+    for (size_t k = 0; k < p.obstacle_centres.size(); ++k) {
+      out << (k ? ";" : "") << p.obstacle_centres[k].x() << ' ' << p.obstacle_centres[k].y();
+    }
+    out << '\n';
+  }
+}
+
+}  // namespace hipbot::experiments

@@ -1,0 +1,35 @@
+#pragma once
+// `hipbot run`: one episode in a planar world, its metrics as text or as one JSON line.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "blending/episode.h"
+
+namespace hipbot::experiments {
+
+struct PlanarRunSpec {
+  std::string env = "box";  // box | maze
+  bool dynamic = false;
+  int obstacles = 15;            // maze
+  double obstacle_speed = 10.0;  // px/s when dynamic (the paper's "10-pixel velocity level")
+  double obstacle_accel = 0.0;   // px/s^2 Brownian acceleration (maze stress tests)
+  std::string method = "hipbot";
+  std::string solver = "sinkhorn_unbalanced";
+  int horizon = 10;
+  std::uint64_t seed = 7;
+  blending::EpisodeOptions episode;
+  blending::BlenderOptions blender;
+  blending::PlanarExpertParams experts;
+  std::string trajectory_csv;  // empty: not written
+};
+
+// Throws std::invalid_argument naming the field for unknown env/method/solver.
+blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec);
+
+std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m);
+void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out);
+void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path);
+
+}  // namespace hipbot::experiments

@@ -1,0 +1,121 @@
+// The closed loop in the planar worlds: the paper's box claim on a fixed seed, determinism, and
+// the blenders' contracts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "blending/episode.h"
+
+namespace hipbot::blending {
+namespace {
+
+struct BoxSetup {
+  envs::PlanarWorld world;
+  PlanarExpertBank bank;
+  PlanarRolloutEvaluator evaluator;
+  BoxSetup(envs::PlanarWorld w, int horizon)
+      : world(std::move(w)), bank(), evaluator(bank, world.config(), [&] {
+          RolloutCostParams p;
+          p.horizon = horizon;
+          return p;
+        }()) {}
+};
+
+EpisodeResult run(const std::string& method, std::uint64_t seed, int horizon,
+                  EpisodeOptions options = {}) {
+  BoxSetup s(envs::make_box_world({}, seed), horizon);
+  BlenderOptions blender_options;
+  blender_options.seed = seed;
+  auto blender = make_blender(method, s.evaluator, blender_options);
+  return run_episode(s.world, s.bank, *blender, options);
+}
+
+TEST(ClosedLoop, BoxRmpflowStopsInFrontAndHipbotGoesAround) {
+  const EpisodeMetrics rmpflow = run("rmpflow", 7, 10).metrics;
+  EXPECT_FALSE(rmpflow.reached);
+  EXPECT_TRUE(rmpflow.safe);
+  EXPECT_GT(rmpflow.d2g, 150.0);  // the local minimum in front of the box (paper: ~199 px)
+  EXPECT_EQ(rmpflow.steps, 500);
+  const EpisodeMetrics hipbot = run("hipbot", 7, 10).metrics;
+  EXPECT_TRUE(hipbot.success) << "d2g " << hipbot.d2g << ", collisions " << hipbot.collisions;
+  EXPECT_LT(hipbot.steps, 300);
+  // A short horizon does not see the corner (paper: HiPBOT h = 5 fails the box).
+  EXPECT_FALSE(run("hipbot", 7, 5).metrics.reached);
+}
+
+TEST(ClosedLoop, SameSeedSameTrajectoryBitForBit) {
+  EpisodeOptions options;
+  options.record_trajectory = true;
+  for (const char* method : {"hipbot", "hipbi"}) {
+    SCOPED_TRACE(method);
+    const EpisodeResult a = run(method, 3, 10, options);
+    const EpisodeResult b = run(method, 3, 10, options);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (size_t k = 0; k < a.trajectory.size(); ++k) {
+      ASSERT_EQ(a.trajectory[k].q, b.trajectory[k].q) << "step " << k;
+      ASSERT_EQ(a.trajectory[k].qdot, b.trajectory[k].qdot) << "step " << k;
+    }
+  }
+}
+
+TEST(ClosedLoop, PointMassCemReproducesTheFixedBetaRolloutCost) {
+  BoxSetup s(envs::make_box_world({}, 5), 25);
+  BlenderOptions options;
+  options.population = 1;
+  options.elites = 1;
+  options.iterations = 2;
+  options.initial_spread = 0.0;
+  options.spread_floor = 0.0;
+  CemBlender cem(s.evaluator, options);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  const Eigen::MatrixXd beta = cem.plan(state, Eigen::MatrixXd::Ones(n, 1));
+  EXPECT_LT((beta - Eigen::MatrixXd::Constant(n, 1, 1.0 / n)).cwiseAbs().maxCoeff(), 1e-15);
+  // Scaling an agent's temperatures leaves the action unchanged: 1/n everywhere is RMPflow.
+  const double fixed = s.evaluator.blended_cost(state, Eigen::MatrixXd::Ones(n, 1));
+  EXPECT_NEAR(cem.last_cost(), fixed, 1e-9 * fixed);
+}
+
+TEST(ClosedLoop, AsyncSimAppliesPlansAfterTheirLatency) {
+  EpisodeOptions options;
+  options.mode = ExecutionMode::kAsyncSim;
+  options.latency.kind = LatencyModel::Kind::kFixed;
+  options.latency.fixed_s = 0.5;  // 10 steps of dt = 0.05
+  const EpisodeMetrics m = run("hipbot", 7, 10, options).metrics;
+  EXPECT_EQ(m.plans, (m.steps + 9) / 10) << "one plan per 10 steps while plans are in flight";
+  const EpisodeMetrics sync = run("hipbot", 7, 10).metrics;
+  EXPECT_EQ(sync.plans, sync.steps);
+}
+
+TEST(ClosedLoop, CostMatrixRanksACurlBelowTheStuckGoalExpert) {
+  // After RMPflow has driven into the local minimum, the goal expert's rollout stays pressed to
+  // the face while a curl's rollout slides towards a corner: one curl costs less.
+  BoxSetup s(envs::make_box_world({}, 7), 10);
+  FixedBlender fixed;
+  envs::PlanarWorld world = s.world;
+  for (int k = 0; k < 300; ++k) {
+    world.step(s.bank.action(Eigen::VectorXd::Ones(5), world.state().q, world.state().qdot,
+                             world.goal(), world.obstacles(), world.config().robot_radius));
+  }
+  const PlanningState state = snapshot(world);
+  const Eigen::MatrixXd C = s.evaluator.cost_matrix(state, Eigen::MatrixXd::Ones(5, 1));
+  ASSERT_EQ(C.rows(), 5);
+  EXPECT_TRUE(C.allFinite());
+  const double left = C(static_cast<int>(PlanarExpert::kCurlLeft), 0);
+  const double right = C(static_cast<int>(PlanarExpert::kCurlRight), 0);
+  EXPECT_NE(left, right) << "the start's lateral offset breaks the curls' symmetry";
+  EXPECT_LT(std::min(left, right), C(static_cast<int>(PlanarExpert::kGoal), 0)) << C.transpose();
+}
+
+TEST(ClosedLoop, UnknownBlenderNamesTheField) {
+  BoxSetup s(envs::make_box_world({}, 1), 10);
+  try {
+    make_blender("hipbo", s.evaluator, {});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("method: unknown blender 'hipbo'", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hipbot::blending

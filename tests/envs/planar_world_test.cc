@@ -1,0 +1,91 @@
+// Planar worlds: signed distances against finite differences, dynamics, generators.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "envs/planar_world.h"
+
+namespace hipbot::envs {
+namespace {
+
+void expect_distance_derivatives(const PlanarObstacle& o, const Vec2& p, const Vec2& v) {
+  const double h = 1e-6;
+  const PlanarDistance d = signed_distance(o, p, v);
+  for (int k = 0; k < 2; ++k) {
+    const Vec2 e = Vec2::Unit(k) * h;
+    const double fd = (signed_distance(o, p + e, v).distance - signed_distance(o, p - e, v).distance) / (2 * h);
+    EXPECT_NEAR(d.gradient[k], fd, 1e-6) << "gradient " << k << " at " << p.transpose();
+  }
+  const Vec2 fd_curvature = (signed_distance(o, p + h * v, v).gradient - signed_distance(o, p - h * v, v).gradient) / (2 * h);
+  EXPECT_LT((fd_curvature - d.curvature).norm(), 1e-5 * std::max(1.0, v.norm())) << "at " << p.transpose();
+}
+
+TEST(PlanarWorld, SignedDistancesMatchFiniteDifferences) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> coord(0.0, 200.0), vel(-20.0, 20.0);
+  PlanarObstacle circle;
+  circle.centre = Vec2(100, 100);
+  circle.radius = 30;
+  PlanarObstacle box;
+  box.shape = PlanarObstacle::Shape::kBox;
+  box.centre = Vec2(100, 100);
+  box.half_size = Vec2(40, 60);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 p(coord(rng), coord(rng)), v(vel(rng), vel(rng));
+    expect_distance_derivatives(circle, p, v);
+    // Stay away from the box's medial axis and corner boundaries, where the SDF is not smooth.
+    const Vec2 q = (p - box.centre).cwiseAbs() - box.half_size;
+    if (std::abs(q.x()) < 1.0 || std::abs(q.y()) < 1.0 || std::abs(q.x() - q.y()) < 1.0) continue;
+    expect_distance_derivatives(box, p, v);
+  }
+  EXPECT_NEAR(signed_distance(box, Vec2(100, 100), Vec2::Zero()).distance, -40.0, 1e-12);
+  EXPECT_NEAR(signed_distance(box, Vec2(143, 164), Vec2::Zero()).distance, 5.0, 1e-12);
+}
+
+TEST(PlanarWorld, DoubleIntegratorAndObstacleMotion) {
+  PlanarObstacle o;
+  o.radius = 5;
+  o.centre = Vec2(300, 300);
+  o.velocity = Vec2(10, 0);
+  PlanarWorld world({}, Vec2(0, 0), Vec2(100, 0), {o}, 1);
+  world.step(Vec2(2, 0));
+  EXPECT_NEAR(world.state().qdot.x(), 0.1, 1e-15);  // a dt
+  EXPECT_NEAR(world.state().q.x(), 0.005, 1e-15);   // semi-implicit: (qdot + a dt) dt
+  EXPECT_NEAR(world.obstacles()[0].centre.x(), 300.5, 1e-12);
+  EXPECT_EQ(world.state().step, 1);
+  EXPECT_NEAR(o.predicted(2.0).centre.x(), 320.0, 1e-12);
+}
+
+TEST(PlanarWorld, BoxWorldBlocksTheStraightLine) {
+  int left = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const PlanarWorld world = make_box_world({}, seed);
+    const PlanarObstacle& box = world.obstacles().at(0);
+    // The segment from start to goal passes through the box.
+    bool blocked = false;
+    for (double s = 0.0; s <= 1.0; s += 0.01) {
+      const Vec2 p = world.start() + s * (world.goal() - world.start());
+      blocked |= signed_distance(box, p, Vec2::Zero()).distance < 0.0;
+    }
+    EXPECT_TRUE(blocked) << "seed " << seed;
+    EXPECT_GT(world.clearance(), 0.0);
+    left += world.start().x() < box.centre.x();
+  }
+  EXPECT_GT(left, 5);
+  EXPECT_LT(left, 35);  // both sides occur
+}
+
+TEST(PlanarWorld, MazeIsReproducibleAndKeepsStartAndGoalFree) {
+  MazeWorldConfig config;
+  config.obstacles = 20;
+  const PlanarWorld a = make_maze_world(config, 11), b = make_maze_world(config, 11);
+  ASSERT_EQ(a.obstacles().size(), 20u);
+  for (size_t k = 0; k < a.obstacles().size(); ++k) {
+    EXPECT_EQ(a.obstacles()[k].centre, b.obstacles()[k].centre);
+  }
+  EXPECT_GT(a.clearance(), 0.0);
+  EXPECT_NEAR((a.goal() - a.start()).norm(), config.start_goal_distance, 1e-9);
+}
+
+}  // namespace
+}  // namespace hipbot::envs
