@@ -46,6 +46,7 @@ if(HIPBOT_BUILD_TESTS)
 endif()
 if(HIPBOT_BUILD_BENCHMARKS)
   add_subdirectory(solvers/bench)
+  add_subdirectory(blending/bench)
 endif()
 
 include(HipbotInstall)

@@ -1,6 +1,7 @@
 # hipbot::blending — joins experts, worlds and solvers: the expert bank of a world, the rollout
 # cost-matrix evaluator, blenders (RMPflow, HiPBOT, HiPBI), the controller and episode runner.
 add_library(hipbot_blending
+  agent_blend.cc
   planar_experts.cc
   rollout_evaluator.cc
   blenders.cc

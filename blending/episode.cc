@@ -31,6 +31,10 @@ EpisodeResult run_episode(envs::PlanarWorld world, const PlanarExpertBank& bank,
   using Clock = std::chrono::steady_clock;
   EpisodeResult result;
   EpisodeMetrics& m = result.metrics;
+  result.start = world.start();
+  result.goal = world.goal();
+  result.robot_radius = world.config().robot_radius;
+  result.initial_obstacles = world.obstacles();
   const int n = bank.experts(static_cast<int>(world.obstacles().size()));
   Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(n, 1);  // RMPflow's blend until the first plan
   std::optional<Eigen::MatrixXd> pending;

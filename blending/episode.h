@@ -60,6 +60,9 @@ struct EpisodeMetrics {
 
 struct EpisodeResult {
   EpisodeMetrics metrics;
+  envs::Vec2 start, goal;
+  double robot_radius = 0.0;
+  std::vector<envs::PlanarObstacle> initial_obstacles;
   std::vector<TrajectoryPoint> trajectory;
 };
 

@@ -76,8 +76,19 @@ void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m,
 void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::invalid_argument("trajectory: cannot write '" + path + "'");
-  out << "step,time,x,y,vx,vy,obstacles\n";
   out.precision(10);
+  // The world, as comment lines that scripts/plot_trajectory.py reads.
+  out << "# start " << result.start.x() << ' ' << result.start.y() << '\n'
+      << "# goal " << result.goal.x() << ' ' << result.goal.y() << '\n'
+      << "# robot_radius " << result.robot_radius << '\n';
+  for (const auto& o : result.initial_obstacles) {
+    if (o.shape == envs::PlanarObstacle::Shape::kCircle) {
+      out << "# obstacle circle " << o.radius << '\n';
+    } else {
+      out << "# obstacle box " << 2 * o.half_size.x() << ' ' << 2 * o.half_size.y() << '\n';
+    }
+  }
+  out << "step,time,x,y,vx,vy,obstacles\n";
   for (const auto& p : result.trajectory) {
     out << p.step << ',' << p.time << ',' << p.q.x() << ',' << p.q.y() << ',' << p.qdot.x() << ','
         << p.qdot.y() << ',';
