@@ -6,11 +6,13 @@ add_library(hipbot_blending
   rollout_evaluator.cc
   blenders.cc
   episode.cc
+  thread_pool.cc
 )
 add_library(hipbot::blending ALIAS hipbot_blending)
 set_target_properties(hipbot_blending PROPERTIES EXPORT_NAME blending)
 target_include_directories(hipbot_blending PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hipbot>)
-target_link_libraries(hipbot_blending PUBLIC hipbot::experts hipbot::envs hipbot::solvers)
+find_package(Threads REQUIRED)
+target_link_libraries(hipbot_blending PUBLIC hipbot::experts hipbot::envs hipbot::solvers Threads::Threads)
 hipbot_target_defaults(hipbot_blending)

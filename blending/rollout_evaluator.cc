@@ -23,7 +23,9 @@ PlanningState snapshot(const envs::PlanarWorld& world) {
 PlanarRolloutEvaluator::PlanarRolloutEvaluator(const PlanarExpertBank& bank,
                                                envs::PlanarWorldConfig world,
                                                RolloutCostParams params)
-    : bank_(bank), world_(world), params_(params) {}
+    : bank_(bank), world_(world), params_(params) {
+  if (params_.threads > 1) pool_ = std::make_unique<ThreadPool>(params_.threads);
+}
 
 template <typename Policy>
 double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&& policy) const {
@@ -56,7 +58,7 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
   const int n = experts(state);
   const double r = world_.robot_radius;
   Eigen::MatrixXd C(n, 1);
-  for (int i = 0; i < n; ++i) {
+  auto rollout_of_expert = [&](int i) {
     if (params_.policy == RolloutPolicy::kIndividual) {
       C(i, 0) = rollout_cost(state, [&](const envs::Vec2& q, const envs::Vec2& qdot,
                                         const std::vector<envs::PlanarObstacle>& obstacles) {
@@ -70,6 +72,11 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
         return bank_.action(beta, q, qdot, state.goal, obstacles, r);
       });
     }
+  };
+  if (pool_) {
+    pool_->parallel_for(n, rollout_of_expert);
+  } else {
+    for (int i = 0; i < n; ++i) rollout_of_expert(i);
   }
   return C;
 }

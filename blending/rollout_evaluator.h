@@ -10,12 +10,14 @@
 // blended_cost: one rollout of the policy blended with beta, scored by the same terms.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <string>
 #include <vector>
 
 #include "blending/planar_experts.h"
+#include "blending/thread_pool.h"
 #include "envs/planar_world.h"
 
 namespace hipbot::blending {
@@ -34,6 +36,7 @@ struct RolloutCostParams {
   double collision_length = 20.0;   // l, px
   RolloutPolicy policy = RolloutPolicy::kIndividual;
   double emphasis = 10.0;
+  int threads = 1;  // rollouts of different experts run on this many threads
 };
 
 // A snapshot of what the planner sees: the robot's state, the goal, the obstacles now.
@@ -65,6 +68,7 @@ class PlanarRolloutEvaluator {
   const PlanarExpertBank& bank_;
   envs::PlanarWorldConfig world_;
   RolloutCostParams params_;
+  std::unique_ptr<ThreadPool> pool_;  // only with params_.threads > 1
 };
 
 }  // namespace hipbot::blending

@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   run->add_option("--solver", run_spec.solver, "OT solver of hipbot");
   run->add_option("--horizon", run_spec.horizon, "rollout steps")->check(CLI::Range(1, 1000));
   run->add_option("--seed", run_spec.seed, "world and sampler seed");
+  run->add_option("--threads", run_spec.threads, "rollout threads")->check(CLI::Range(1, 64));
   run->add_option("--mode", mode, "sync or async-sim")->check(CLI::IsMember({"sync", "async-sim"}));
   run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
       ->check(CLI::NonNegativeNumber);
@@ -110,7 +111,12 @@ int main(int argc, char** argv) {
   run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
   run->add_flag("--json", run_json, "metrics as one JSON line");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // Help and version exit 0; every usage error is invalid input: exit code 2.
+    return app.exit(error) == 0 ? 0 : 2;
+  }
 
   if (*run) {
     run_spec.episode.mode = *hipbot::blending::execution_mode_from_string(mode);

@@ -32,6 +32,7 @@ blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
   const blending::PlanarExpertBank bank(spec.experts);
   blending::RolloutCostParams cost;
   cost.horizon = spec.horizon;
+  cost.threads = spec.threads;
   const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
   blending::BlenderOptions options = spec.blender;
   options.solver = spec.solver;

@@ -18,6 +18,7 @@ struct PlanarRunSpec {
   std::string method = "hipbot";
   std::string solver = "sinkhorn_unbalanced";
   int horizon = 10;
+  int threads = 1;  // rollout threads
   std::uint64_t seed = 7;
   blending::EpisodeOptions episode;
   blending::BlenderOptions blender;

@@ -107,6 +107,22 @@ TEST(ClosedLoop, CostMatrixRanksACurlBelowTheStuckGoalExpert) {
   EXPECT_LT(std::min(left, right), C(static_cast<int>(PlanarExpert::kGoal), 0)) << C.transpose();
 }
 
+TEST(ClosedLoop, ThreadedRolloutsGiveTheSameCostMatrix) {
+  envs::MazeWorldConfig config;
+  config.obstacles = 20;
+  const envs::PlanarWorld world = envs::make_maze_world(config, 9);
+  const PlanarExpertBank bank;
+  RolloutCostParams serial_params, threaded_params;
+  threaded_params.threads = 2;
+  const PlanarRolloutEvaluator serial(bank, world.config(), serial_params);
+  const PlanarRolloutEvaluator threaded(bank, world.config(), threaded_params);
+  const PlanningState state = snapshot(world);
+  const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(serial.experts(state), 1);
+  for (int repeat = 0; repeat < 20; ++repeat) {
+    ASSERT_EQ(serial.cost_matrix(state, ones), threaded.cost_matrix(state, ones));
+  }
+}
+
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
   BoxSetup s(envs::make_box_world({}, 1), 10);
   try {
