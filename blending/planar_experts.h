@@ -19,7 +19,10 @@ struct PlanarExpertParams {
   double length_unit = 25.0;  // px per internal unit
   experts::GoalAttractorParams goal;
   experts::DamperParams damper;
-  experts::CurlParams curl;   // gain 25 u/s^2: the feasibility study needed 20-30 for the box
+  // Curl gain 30 u/s^2 (damping 2): the curl must reach the box's corner within the horizon.
+  // Box world, HiPBOT h = 10, seeds 1-30: gain 20 / 25 / 30 gave 40 / 73 / 100 % success
+  // (`hipbot run --env box --curl-gain G --seed S`), as ../docs/feasibility_2d.md predicts.
+  experts::CurlParams curl{30.0, 2.0, 1.0};
   experts::CollisionAvoidanceParams collision;
   double resolve_cutoff = 1e-9;  // relative SVD cutoff of the pseudo-inverse
 };

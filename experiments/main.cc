@@ -104,6 +104,8 @@ int main(int argc, char** argv) {
   run->add_option("--horizon", run_spec.horizon, "rollout steps")->check(CLI::Range(1, 1000));
   run->add_option("--seed", run_spec.seed, "world and sampler seed");
   run->add_option("--threads", run_spec.threads, "rollout threads")->check(CLI::Range(1, 64));
+  run->add_option("--curl-gain", run_spec.experts.curl.gain, "curl experts' gain, u/s^2")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--mode", mode, "sync or async-sim")->check(CLI::IsMember({"sync", "async-sim"}));
   run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
       ->check(CLI::NonNegativeNumber);
