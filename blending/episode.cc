@@ -3,17 +3,26 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <numeric>
+#include <thread>
 
 namespace hipbot::blending {
 
 std::string_view to_string(ExecutionMode mode) {
-  return mode == ExecutionMode::kSync ? "sync" : "async-sim";
+  switch (mode) {
+    case ExecutionMode::kSync: return "sync";
+    case ExecutionMode::kAsyncSim: return "async-sim";
+    case ExecutionMode::kAsyncReal: return "async-real";
+  }
+  return "unknown";
 }
 
 std::optional<ExecutionMode> execution_mode_from_string(std::string_view text) {
-  if (text == "sync") return ExecutionMode::kSync;
-  if (text == "async-sim") return ExecutionMode::kAsyncSim;
+  for (auto mode : {ExecutionMode::kSync, ExecutionMode::kAsyncSim, ExecutionMode::kAsyncReal}) {
+    if (to_string(mode) == text) return mode;
+  }
   return std::nullopt;
 }
 
@@ -26,29 +35,137 @@ double LatencyModel::latency_s(double measured_s) const {
   return measured_s;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What every mode records: the world, the trajectory, collision steps.
+class EpisodeRecorder {
+ public:
+  EpisodeRecorder(const envs::PlanarWorld& world, const EpisodeOptions& options, EpisodeResult& result)
+      : world_(world), options_(options), result_(result) {
+    result.start = world.start();
+    result.goal = world.goal();
+    result.robot_radius = world.config().robot_radius;
+    result.initial_obstacles = world.obstacles();
+    record();
+  }
+  void after_step() {
+    if (world_.in_collision()) ++result_.metrics.collisions;
+    record();
+  }
+  void finish(std::vector<double> latencies) {
+    EpisodeMetrics& m = result_.metrics;
+    m.reached = world_.reached_goal();
+    m.safe = m.collisions == 0;
+    m.success = m.reached && m.safe;
+    m.d2g = (world_.state().q - world_.goal()).norm();
+    m.steps = m.reached ? world_.state().step : world_.config().max_steps;
+    if (latencies.empty()) return;
+    const double mean = std::accumulate(latencies.begin(), latencies.end(), 0.0) / latencies.size();
+    std::sort(latencies.begin(), latencies.end());
+    const size_t p95 = static_cast<size_t>(std::ceil(0.95 * latencies.size())) - 1;
+    m.latency_mean_ms = mean * 1e3;
+    m.latency_p95_ms = latencies[std::min(p95, latencies.size() - 1)] * 1e3;
+    m.planning_hz = mean > 0.0 ? 1.0 / mean : 0.0;
+  }
+
+ private:
+  void record() {
+    if (!options_.record_trajectory) return;
+    TrajectoryPoint p{world_.state().step, world_.state().time, world_.state().q, world_.state().qdot, {}};
+    for (const auto& o : world_.obstacles()) p.obstacle_centres.push_back(o.centre);
+    result_.trajectory.push_back(std::move(p));
+  }
+  const envs::PlanarWorld& world_;
+  const EpisodeOptions& options_;
+  EpisodeResult& result_;
+};
+
+envs::Vec2 blended_action(const PlanarExpertBank& bank, const envs::PlanarWorld& world,
+                          const Eigen::MatrixXd& beta) {
+  return bank.action(beta.col(0), world.state().q, world.state().qdot, world.goal(),
+                     world.obstacles(), world.config().robot_radius);
+}
+
+// The planner in its own thread; the world steps at dt of wall time.
+void run_real_time(envs::PlanarWorld& world, const PlanarExpertBank& bank, Blender& blender,
+                   const EpisodeOptions& options, EpisodeRecorder& recorder, Eigen::MatrixXd beta,
+                   EpisodeMetrics& m, std::vector<double>& latencies) {
+  std::mutex mutex;
+  std::condition_variable stepped;
+  PlanningState latest = snapshot(world);
+  int latest_step = 0;
+  Eigen::MatrixXd published = beta;
+  bool stop = false;
+  std::thread planner([&] {
+    int last_plan_step = -options.replan_every;
+    for (;;) {
+      PlanningState state;
+      Eigen::MatrixXd current;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        stepped.wait(lock, [&] { return stop || latest_step >= last_plan_step + options.replan_every; });
+        if (stop) return;
+        state = latest;
+        current = published;
+        last_plan_step = latest_step;
+      }
+      const auto start = Clock::now();
+      Eigen::MatrixXd planned = blender.plan(state, current);
+      const double measured = std::chrono::duration<double>(Clock::now() - start).count();
+      std::lock_guard<std::mutex> lock(mutex);
+      published = std::move(planned);
+      latencies.push_back(measured);
+      ++m.plans;
+      if (blender.last_status() != "ok") ++m.plan_fallbacks;
+    }
+  });
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(world.config().dt / options.real_time_factor));
+  auto next = Clock::now();
+  while (!world.reached_goal() && !world.out_of_steps()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      beta = published;
+    }
+    world.step(blended_action(bank, world, beta));
+    recorder.after_step();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      latest = snapshot(world);
+      latest_step = world.state().step;
+    }
+    stepped.notify_one();
+    next += period;
+    std::this_thread::sleep_until(next);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  stepped.notify_one();
+  planner.join();
+}
+
+}  // namespace
+
 EpisodeResult run_episode(envs::PlanarWorld world, const PlanarExpertBank& bank, Blender& blender,
                           const EpisodeOptions& options) {
-  using Clock = std::chrono::steady_clock;
   EpisodeResult result;
   EpisodeMetrics& m = result.metrics;
-  result.start = world.start();
-  result.goal = world.goal();
-  result.robot_radius = world.config().robot_radius;
-  result.initial_obstacles = world.obstacles();
+  EpisodeRecorder recorder(world, options, result);
   const int n = bank.experts(static_cast<int>(world.obstacles().size()));
   Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(n, 1);  // RMPflow's blend until the first plan
+  std::vector<double> latencies;
+  if (options.mode == ExecutionMode::kAsyncReal) {
+    run_real_time(world, bank, blender, options, recorder, beta, m, latencies);
+    recorder.finish(std::move(latencies));
+    return result;
+  }
   std::optional<Eigen::MatrixXd> pending;
   int pending_ready_step = 0;
-  std::vector<double> latencies;
   const double dt = world.config().dt;
-
-  auto record = [&] {
-    if (!options.record_trajectory) return;
-    TrajectoryPoint p{world.state().step, world.state().time, world.state().q, world.state().qdot, {}};
-    for (const auto& o : world.obstacles()) p.obstacle_centres.push_back(o.centre);
-    result.trajectory.push_back(std::move(p));
-  };
-  record();
   while (!world.reached_goal() && !world.out_of_steps()) {
     const int step = world.state().step;
     if (pending && step >= pending_ready_step) {
@@ -62,38 +179,20 @@ EpisodeResult run_episode(envs::PlanarWorld world, const PlanarExpertBank& bank,
       latencies.push_back(measured);
       ++m.plans;
       if (blender.last_status() != "ok") ++m.plan_fallbacks;
-      if (options.mode == ExecutionMode::kSync) {
+      const int delay = options.mode == ExecutionMode::kSync
+                            ? 0
+                            : static_cast<int>(std::ceil(options.latency.latency_s(measured) / dt - 1e-12));
+      if (delay <= 0) {
         beta = std::move(planned);
       } else {
-        const int delay = static_cast<int>(std::ceil(options.latency.latency_s(measured) / dt - 1e-12));
-        if (delay <= 0) {
-          beta = std::move(planned);
-        } else {
-          pending = std::move(planned);
-          pending_ready_step = step + delay;
-        }
+        pending = std::move(planned);
+        pending_ready_step = step + delay;
       }
     }
-    const envs::Vec2 a = bank.action(beta.col(0), world.state().q, world.state().qdot, world.goal(),
-                                     world.obstacles(), world.config().robot_radius);
-    world.step(a);
-    if (world.in_collision()) ++m.collisions;
-    record();
+    world.step(blended_action(bank, world, beta));
+    recorder.after_step();
   }
-  m.reached = world.reached_goal();
-  m.safe = m.collisions == 0;
-  m.success = m.reached && m.safe;
-  m.d2g = (world.state().q - world.goal()).norm();
-  m.steps = m.reached ? world.state().step : world.config().max_steps;
-  if (!latencies.empty()) {
-    const double mean = std::accumulate(latencies.begin(), latencies.end(), 0.0) / latencies.size();
-    std::vector<double> sorted = latencies;
-    std::sort(sorted.begin(), sorted.end());
-    const size_t p95 = std::min(sorted.size() - 1, static_cast<size_t>(std::ceil(0.95 * sorted.size())) - 1);
-    m.latency_mean_ms = mean * 1e3;
-    m.latency_p95_ms = sorted[p95] * 1e3;
-    m.planning_hz = mean > 0.0 ? 1.0 / mean : 0.0;
-  }
+  recorder.finish(std::move(latencies));
   return result;
 }
 

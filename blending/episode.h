@@ -8,6 +8,8 @@
 // slowdown factor, or a fixed value). Our planner is far faster than the paper's, so a fixed
 // latency at the paper's rates (HiPBOT ~30 Hz, HiPBI ~2 Hz) is how its asynchronous rows are
 // reproduced. Both modes are deterministic per seed except the measured-latency variants.
+// kAsyncReal runs the planner in its own thread while the world steps at dt of wall time (times
+// `real_time_factor`); it is not deterministic: what the planner sees depends on the machine.
 
 #include <optional>
 #include <string>
@@ -19,7 +21,7 @@
 
 namespace hipbot::blending {
 
-enum class ExecutionMode { kSync, kAsyncSim };
+enum class ExecutionMode { kSync, kAsyncSim, kAsyncReal };
 std::string_view to_string(ExecutionMode mode);
 std::optional<ExecutionMode> execution_mode_from_string(std::string_view text);
 
@@ -34,6 +36,7 @@ struct EpisodeOptions {
   int replan_every = 1;
   ExecutionMode mode = ExecutionMode::kSync;
   LatencyModel latency;
+  double real_time_factor = 1.0;  // kAsyncReal: the world runs this many times faster than real time
   bool record_trajectory = false;
 };
 

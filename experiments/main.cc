@@ -106,7 +106,11 @@ int main(int argc, char** argv) {
   run->add_option("--threads", run_spec.threads, "rollout threads")->check(CLI::Range(1, 64));
   run->add_option("--curl-gain", run_spec.experts.curl.gain, "curl experts' gain, u/s^2")
       ->check(CLI::NonNegativeNumber);
-  run->add_option("--mode", mode, "sync or async-sim")->check(CLI::IsMember({"sync", "async-sim"}));
+  run->add_option("--mode", mode, "sync, async-sim or async-real")
+      ->check(CLI::IsMember({"sync", "async-sim", "async-real"}));
+  run->add_option("--real-time-factor", run_spec.episode.real_time_factor,
+                  "async-real: the world runs this many times faster than real time")
+      ->check(CLI::PositiveNumber);
   run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));

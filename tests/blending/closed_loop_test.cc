@@ -107,6 +107,17 @@ TEST(ClosedLoop, CostMatrixRanksACurlBelowTheStuckGoalExpert) {
   EXPECT_LT(std::min(left, right), C(static_cast<int>(PlanarExpert::kGoal), 0)) << C.transpose();
 }
 
+TEST(ClosedLoop, AsyncRealRunsThePlannerBesideTheWorld) {
+  EpisodeOptions options;
+  options.mode = ExecutionMode::kAsyncReal;
+  options.real_time_factor = 20.0;  // 500 steps of 50 ms in at most 1.25 s
+  const EpisodeMetrics m = run("hipbot", 7, 10, options).metrics;
+  EXPECT_GT(m.plans, 0);
+  EXPECT_LE(m.plans, m.steps + 1);
+  EXPECT_GT(m.planning_hz, 0.0);
+  EXPECT_TRUE(m.safe);
+}
+
 TEST(ClosedLoop, ThreadedRolloutsGiveTheSameCostMatrix) {
   envs::MazeWorldConfig config;
   config.obstacles = 20;
