@@ -12,6 +12,7 @@ option(HIPBOT_REQUIRE_ALL_BACKENDS "Fail the configure step if any solver backen
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(yaml-cpp 0.6 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 
 function(hipbot_backend_missing backend package)

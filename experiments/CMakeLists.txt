@@ -3,10 +3,12 @@ add_library(hipbot_experiments
   solve_json.cc
   solver_comparison.cc
   planar_run.cc
+  run_config.cc
 )
 add_library(hipbot::experiments ALIAS hipbot_experiments)
 set_target_properties(hipbot_experiments PROPERTIES EXPORT_NAME experiments)
-target_link_libraries(hipbot_experiments PUBLIC hipbot::solvers hipbot::blending PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hipbot_experiments PUBLIC hipbot::solvers hipbot::blending
+                      PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 hipbot_target_defaults(hipbot_experiments)
 
 add_executable(hipbot main.cc)

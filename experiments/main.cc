@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/planar_run.h"
+#include "experiments/run_config.h"
 #include "experiments/solve_json.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
@@ -90,20 +91,34 @@ int main(int argc, char** argv) {
   compare->add_option("--seed", seed, "seed of the random problems");
 
   hipbot::experiments::PlanarRunSpec run_spec;
+  // `run --config FILE` sets the defaults that the other options of `run` then override, so the
+  // file is read before the command line is parsed.
+  std::string config_file;
+  for (int k = 1; k + 1 < argc; ++k) {
+    if (std::string(argv[k]) == "--config") config_file = argv[k + 1];
+  }
+  if (!config_file.empty()) {
+    try {
+      hipbot::experiments::apply_run_config_file(config_file, run_spec);
+    } catch (const hipbot::experiments::ConfigError& error) {
+      std::cerr << error.what() << '\n';
+      return 2;
+    }
+  }
   bool run_json = false;
-  std::string mode = "sync";
+  std::string mode(hipbot::blending::to_string(run_spec.episode.mode));
   double latency_ms = -1.0;
   auto* run = app.add_subcommand("run", "One episode in a planar world");
   run->add_option("--env", run_spec.env, "box or maze")->check(CLI::IsMember({"box", "maze"}));
   run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
-  run->add_option("--obstacles", run_spec.obstacles, "maze: number of obstacles")->check(CLI::Range(0, 200));
+  run->add_option("--obstacles", run_spec.maze.obstacles, "maze: number of obstacles")->check(CLI::Range(0, 200));
   run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);
   run->add_option("--obstacle-accel", run_spec.obstacle_accel, "px/s^2 Brownian acceleration (maze)")->check(CLI::NonNegativeNumber);
   run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi");
   run->add_option("--solver", run_spec.solver, "OT solver of hipbot");
-  run->add_option("--horizon", run_spec.horizon, "rollout steps")->check(CLI::Range(1, 1000));
+  run->add_option("--horizon", run_spec.cost.horizon, "rollout steps")->check(CLI::Range(1, 1000));
   run->add_option("--seed", run_spec.seed, "world and sampler seed");
-  run->add_option("--threads", run_spec.threads, "rollout threads")->check(CLI::Range(1, 64));
+  run->add_option("--threads", run_spec.cost.threads, "rollout threads")->check(CLI::Range(1, 64));
   run->add_option("--curl-gain", run_spec.experts.curl.gain, "curl experts' gain, u/s^2")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--mode", mode, "sync, async-sim or async-real")
@@ -116,6 +131,7 @@ int main(int argc, char** argv) {
   run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));
   run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
   run->add_flag("--json", run_json, "metrics as one JSON line");
+  run->add_option("--config", config_file, "YAML file with defaults for every option (README)");
 
   try {
     app.parse(argc, argv);

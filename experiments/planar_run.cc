@@ -13,13 +13,14 @@ namespace hipbot::experiments {
 blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
   envs::PlanarWorld world = [&] {
     if (spec.env == "box") {
-      envs::BoxWorldConfig config;
+      envs::BoxWorldConfig config = spec.box;
+      config.world = spec.world;
       config.box_speed = spec.dynamic ? spec.obstacle_speed : 0.0;
       return envs::make_box_world(config, spec.seed);
     }
     if (spec.env == "maze") {
-      envs::MazeWorldConfig config;
-      config.obstacles = spec.obstacles;
+      envs::MazeWorldConfig config = spec.maze;
+      config.world = spec.world;
       config.obstacle_speed = spec.dynamic ? spec.obstacle_speed : 0.0;
       config.world.obstacle_accel_noise = spec.dynamic ? spec.obstacle_accel : 0.0;
       return envs::make_maze_world(config, spec.seed);
@@ -30,10 +31,7 @@ blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
     throw std::invalid_argument("solver: unknown or unavailable solver '" + spec.solver + "'");
   }
   const blending::PlanarExpertBank bank(spec.experts);
-  blending::RolloutCostParams cost;
-  cost.horizon = spec.horizon;
-  cost.threads = spec.threads;
-  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
+  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), spec.cost);
   blending::BlenderOptions options = spec.blender;
   options.solver = spec.solver;
   options.seed = spec.seed;
@@ -48,7 +46,7 @@ std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetri
                    {"mode", std::string(blending::to_string(spec.episode.mode))},
                    {"method", spec.method},
                    {"solver", spec.method == "hipbot" ? nlohmann::json(spec.solver) : nlohmann::json()},
-                   {"horizon", planned ? nlohmann::json(spec.horizon) : nlohmann::json()},
+                   {"horizon", planned ? nlohmann::json(spec.cost.horizon) : nlohmann::json()},
                    {"seed", spec.seed},
                    {"success", m.success},
                    {"reached", m.reached},
@@ -65,7 +63,7 @@ std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetri
 void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out) {
   out << spec.env << (spec.dynamic ? " (dynamic)" : " (static)") << ", " << spec.method;
   if (spec.method == "hipbot") out << " [" << spec.solver << "]";
-  if (spec.method != "rmpflow") out << ", h = " << spec.horizon;
+  if (spec.method != "rmpflow") out << ", h = " << spec.cost.horizon;
   out << ", seed " << spec.seed << ", " << blending::to_string(spec.episode.mode) << '\n'
       << "  SUC " << (m.success ? "yes" : "no") << "  reached " << (m.reached ? "yes" : "no")
       << "  SAFE " << (m.safe ? "yes" : "no") << " (" << m.collisions << " collision steps)\n"

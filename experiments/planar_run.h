@@ -9,20 +9,23 @@
 
 namespace hipbot::experiments {
 
+// Everything one episode depends on; `hipbot run` fills it from a YAML config (run_config.h) and
+// then from its command-line options.
 struct PlanarRunSpec {
   std::string env = "box";  // box | maze
   bool dynamic = false;
-  int obstacles = 15;            // maze
   double obstacle_speed = 10.0;  // px/s when dynamic (the paper's "10-pixel velocity level")
-  double obstacle_accel = 0.0;   // px/s^2 Brownian acceleration (maze stress tests)
+  double obstacle_accel = 0.0;   // px/s^2 Brownian acceleration when dynamic (maze stress tests)
   std::string method = "hipbot";
   std::string solver = "sinkhorn_unbalanced";
-  int horizon = 10;
-  int threads = 1;  // rollout threads
   std::uint64_t seed = 7;
-  blending::EpisodeOptions episode;
-  blending::BlenderOptions blender;
+  envs::PlanarWorldConfig world;
+  envs::BoxWorldConfig box;    // its `world` is replaced by the one above
+  envs::MazeWorldConfig maze;  // likewise
   blending::PlanarExpertParams experts;
+  blending::RolloutCostParams cost;
+  blending::BlenderOptions blender;
+  blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written
 };
 
