@@ -83,9 +83,12 @@ class EpisodeRecorder {
 };
 
 envs::Vec2 blended_action(const PlanarExpertBank& bank, const envs::PlanarWorld& world,
-                          const Eigen::MatrixXd& beta) {
-  return bank.action(beta.col(0), world.state().q, world.state().qdot, world.goal(),
-                     world.obstacles(), world.config().robot_radius);
+                          const Eigen::MatrixXd& beta, EpisodeMetrics& m) {
+  experts::ResolveReport report;
+  const envs::Vec2 a = bank.action(beta.col(0), world.state().q, world.state().qdot, world.goal(),
+                                   world.obstacles(), world.config().robot_radius, &report);
+  m.resolve_clamps += report.clamped_singular_values;
+  return a;
 }
 
 // The planner in its own thread; the world steps at dt of wall time.
@@ -129,7 +132,7 @@ void run_real_time(envs::PlanarWorld& world, const PlanarExpertBank& bank, Blend
       std::lock_guard<std::mutex> lock(mutex);
       beta = published;
     }
-    world.step(blended_action(bank, world, beta));
+    world.step(blended_action(bank, world, beta, m));
     recorder.after_step();
     {
       std::lock_guard<std::mutex> lock(mutex);
@@ -189,7 +192,7 @@ EpisodeResult run_episode(envs::PlanarWorld world, const PlanarExpertBank& bank,
         pending_ready_step = step + delay;
       }
     }
-    world.step(blended_action(bank, world, beta));
+    world.step(blended_action(bank, world, beta, m));
     recorder.after_step();
   }
   recorder.finish(std::move(latencies));

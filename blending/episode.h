@@ -56,6 +56,7 @@ struct EpisodeMetrics {
   int steps = 0;          // steps used; max_steps when the goal was not reached
   int plans = 0;
   int plan_fallbacks = 0;  // plans whose solver failed; the previous beta stayed in force
+  int resolve_clamps = 0;  // singular values of the blended metric cut off by the pseudo-inverse
   double latency_mean_ms = 0.0;
   double latency_p95_ms = 0.0;
   double planning_hz = 0.0;  // 1 / mean latency (0 when nothing was planned)

@@ -56,7 +56,8 @@ std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetri
                    {"steps", m.steps},
                    {"planning_hz", m.planning_hz},
                    {"latency_mean_ms", m.latency_mean_ms},
-                   {"latency_p95_ms", m.latency_p95_ms}};
+                   {"latency_p95_ms", m.latency_p95_ms},
+                   {"resolve_clamps", m.resolve_clamps}};
   return j.dump();
 }
 
@@ -69,7 +70,9 @@ void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m,
       << "  SAFE " << (m.safe ? "yes" : "no") << " (" << m.collisions << " collision steps)\n"
       << "  D2G " << m.d2g << " px  TS " << m.steps << " steps\n"
       << "  planning: " << m.plans << " plans, " << m.planning_hz << " Hz, latency mean "
-      << m.latency_mean_ms << " ms, p95 " << m.latency_p95_ms << " ms\n";
+      << m.latency_mean_ms << " ms, p95 " << m.latency_p95_ms << " ms\n"
+      << "  pseudo-inverse: " << m.resolve_clamps << " clamped singular values, "
+      << m.plan_fallbacks << " plans fell back to the previous beta\n";
 }
 
 void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path) {
