@@ -34,6 +34,24 @@ function(hipbot_target_defaults target)
   endif()
 endfunction()
 
+# One library target per module folder: hipbot_<name>, alias and export name hipbot::<name>,
+# headers included as "<name>/file.h" in the tree and once installed.
+function(hipbot_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(hipbot_${name} ${ARG_SOURCES})
+  add_library(hipbot::${name} ALIAS hipbot_${name})
+  set_target_properties(hipbot_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(hipbot_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hipbot>)
+  target_link_libraries(hipbot_${name} PUBLIC Eigen3::Eigen ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Eigen's allocation and alignment depend on the SIMD flags of each translation unit; fixing the
+  # maximum alignment for hipbot and every consumer keeps one ABI whatever -march they use
+  # (without it, a consumer built without AVX frees hipbot's matrices wrongly).
+  target_compile_definitions(hipbot_${name} PUBLIC EIGEN_MAX_ALIGN_BYTES=32)
+  hipbot_target_defaults(hipbot_${name})
+endfunction()
+
 add_subdirectory(solvers)
 add_subdirectory(experts)
 add_subdirectory(envs)
