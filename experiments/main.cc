@@ -1,6 +1,7 @@
 // hipbot: the command-line tool.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "experiments/planar_run.h"
 #include "experiments/run_config.h"
+#include "experiments/sweep.h"
 #include "experiments/solve_json.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
@@ -133,6 +135,24 @@ int main(int argc, char** argv) {
   run->add_flag("--json", run_json, "metrics as one JSON line");
   run->add_option("--config", config_file, "YAML file with defaults for every option (README)");
 
+  std::string experiment_file, experiment_out, shard = "1/1";
+  int jobs = 1;
+  auto* experiment = app.add_subcommand("experiment", "Run an experiment sweep (README)");
+  experiment->add_option("config", experiment_file, "experiment YAML")->required();
+  experiment->add_option("--out", experiment_out, "output folder (resumes what it holds)")->required();
+  experiment->add_option("--jobs", jobs, "worker processes")->check(CLI::Range(1, 256));
+  experiment->add_option("--shard", shard, "i/N: run the i-th of N disjoint slices");
+
+  std::string report_dir;
+  auto* report = app.add_subcommand("report", "Tables of an experiment folder (writes DIR/report.md)");
+  report->add_option("dir", report_dir, "experiment output folder")->required();
+
+  std::string merge_out;
+  std::vector<std::string> merge_dirs;
+  auto* merge = app.add_subcommand("merge", "Join the shard folders of one experiment");
+  merge->add_option("--out", merge_out, "merged folder")->required();
+  merge->add_option("dirs", merge_dirs, "shard folders")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -176,6 +196,36 @@ int main(int argc, char** argv) {
     return hipbot::experiments::run_solve(in, std::cout, std::cerr, repeat);
   }
   if (*list) return list_solvers(solvers_json);
+  try {
+    if (*experiment) {
+      hipbot::experiments::SweepOptions options;
+      options.jobs = jobs;
+      if (std::sscanf(shard.c_str(), "%d/%d", &options.shard_index, &options.shard_count) != 2 ||
+          options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
+        std::cerr << "shard: must be i/N with 1 <= i <= N (got '" << shard << "')\n";
+        return 2;
+      }
+      const auto sweep = hipbot::experiments::load_experiment_file(experiment_file);
+      const int ran = hipbot::experiments::run_sweep(sweep, experiment_out, options);
+      std::cerr << sweep.episodes.size() << " episodes in the experiment, " << ran
+                << " run now; results in " << experiment_out << "/results.jsonl\n";
+      return 0;
+    }
+    if (*report) {
+      const auto rows = hipbot::experiments::read_results(report_dir + "/results.jsonl");
+      const std::string table = hipbot::experiments::report_markdown(rows);
+      std::ofstream(report_dir + "/report.md") << table;
+      std::cout << table;
+      return 0;
+    }
+    if (*merge) {
+      hipbot::experiments::merge_sweeps(merge_dirs, merge_out);
+      return 0;
+    }
+  } catch (const hipbot::experiments::ConfigError& error) {
+    std::cerr << error.what() << '\n';
+    return 2;
+  }
   if (*compare) {
     const auto rows = hipbot::experiments::run_comparison(
         hipbot::experiments::default_comparison_cases(seed));

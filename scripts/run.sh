@@ -1,6 +1,13 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and print the solver comparison table.
+# The main job: set up, build, print the solver comparison, then run the quick experiment (both
+# static planar worlds, RMPflow / HiPBI / HiPBOT, 10 seeds) and print its table.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/build.sh"
-"${HIPBOT_BUILD_DIR:-$root/build}/experiments/hipbot" compare "$@"
+hipbot="${HIPBOT_BUILD_DIR:-$root/build}/experiments/hipbot"
+"$hipbot" compare
+out="${HIPBOT_RESULTS_DIR:-$root/results}/quick"
+echo
+echo "Quick experiment (experiments/configs/quick.yaml) -> $out"
+"$hipbot" experiment "$root/experiments/configs/quick.yaml" --out "$out" --jobs "$(nproc)"
+"$hipbot" report "$out"

@@ -24,6 +24,7 @@ hipbot_test(experiments_test
   experiments/solve_json_test.cc
   experiments/solver_comparison_test.cc
   experiments/run_config_test.cc
+  experiments/sweep_test.cc
 )
 target_compile_definitions(experiments_test PRIVATE HIPBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(experiments_test PRIVATE hipbot::experiments nlohmann_json::nlohmann_json)

@@ -1,0 +1,487 @@
+#include "experiments/sweep.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/utsname.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "experiments/run_config.h"
+
+#ifndef HIPBOT_GIT_COMMIT
+#define HIPBOT_GIT_COMMIT "unknown"
+#endif
+#ifndef HIPBOT_SOURCE_DIR
+#define HIPBOT_SOURCE_DIR "."
+#endif
+
+namespace hipbot::experiments {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json to_json(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      json object = json::object();
+      for (const auto& entry : node) object[entry.first.as<std::string>()] = to_json(entry.second);
+      return object;
+    }
+    case YAML::NodeType::Sequence: {
+      json array = json::array();
+      for (const auto& item : node) array.push_back(to_json(item));
+      return array;
+    }
+    case YAML::NodeType::Scalar: {
+      long long integer;
+      double number;
+      bool flag;
+      if (node.Tag() != "!" && YAML::convert<long long>::decode(node, integer)) return integer;
+      if (node.Tag() != "!" && YAML::convert<double>::decode(node, number)) return number;
+      if (node.Tag() != "!" && YAML::convert<bool>::decode(node, flag)) return flag;
+      return node.as<std::string>();
+    }
+    default: return nullptr;
+  }
+}
+
+// "a.b.c": v  ->  {"a": {"b": {"c": v}}}, merged into `into`.
+void set_dotted(json& into, const std::string& dotted, const json& value) {
+  json* node = &into;
+  std::stringstream path(dotted);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(path, part, '.')) parts.push_back(part);
+  for (size_t k = 0; k + 1 < parts.size(); ++k) node = &(*node)[parts[k]];
+  (*node)[parts.back()] = value;
+}
+
+std::string flatten(const json& params, const std::string& prefix = "") {
+  std::string out;
+  for (const auto& [key, value] : params.items()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    const std::string part = value.is_object() ? flatten(value, name)
+                                               : name + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+    out += (out.empty() ? "" : " ") + part;
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path, const std::string& field) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(field + ": cannot read '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw ConfigError("out: cannot write '" + path.string() + "'");
+}
+
+// The source tree's commit now (with "-dirty" for uncommitted changes), else the one of the last
+// configure step.
+std::string git_commit() {
+  const std::string command = std::string("git -C '") + HIPBOT_SOURCE_DIR +
+                              "' describe --always --dirty --abbrev=12 2>/dev/null";
+  std::string commit;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    char buffer[128];
+    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) commit += buffer;
+    ::pclose(pipe);
+  }
+  while (!commit.empty() && std::isspace(static_cast<unsigned char>(commit.back()))) commit.pop_back();
+  return commit.empty() ? std::string(HIPBOT_GIT_COMMIT) : commit;
+}
+
+std::string machine_description() {
+  json m;
+  utsname u{};
+  if (uname(&u) == 0) m["uname"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
+  m["cores"] = std::thread::hardware_concurrency();
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      m["cpu"] = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return m.dump();
+}
+
+// One finished row: a whole line with one write(2) on an O_APPEND descriptor.
+void append_row(int fd, const json& row) {
+  const std::string line = row.dump() + "\n";
+  size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
+    if (n < 0) throw std::runtime_error(std::string("results: write failed: ") + std::strerror(errno));
+    written += static_cast<size_t>(n);
+  }
+}
+
+json episode_row(const Episode& episode) {
+  json row{{"key", episode.key}, {"params", episode.params}};
+  try {
+    const blending::EpisodeResult result = run_planar_episode(episode.spec);
+    row["status"] = "ok";
+    row["metrics"] = json::parse(metrics_json(episode.spec, result.metrics));
+  } catch (const std::exception& error) {
+    row["status"] = "error";
+    row["message"] = error.what();
+  }
+  return row;
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(std::string("experiment: malformed YAML: ") + error.what());
+  }
+  if (!root.IsMap()) throw ConfigError("experiment: must be a mapping");
+  const std::set<std::string> known{"name", "base", "variants", "grid", "seeds"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (known.count(key) == 0) {
+      throw ConfigError(key + ": unknown key (known: base, grid, name, seeds, variants)");
+    }
+  }
+  Experiment experiment;
+  experiment.config_text = yaml_text;
+  const YAML::Node& r = root;
+  experiment.name = r["name"] ? r["name"].as<std::string>() : "experiment";
+  const json base = r["base"] ? to_json(r["base"]) : json::object();
+  if (!base.is_object()) throw ConfigError("base: must be a mapping of run-config keys");
+  std::vector<json> variants{json::object()};
+  if (r["variants"]) {
+    if (!r["variants"].IsSequence() || r["variants"].size() == 0) {
+      throw ConfigError("variants: must be a non-empty list of run-config mappings");
+    }
+    variants.clear();
+    for (const auto& v : r["variants"]) {
+      variants.push_back(to_json(v));
+      if (!variants.back().is_object()) throw ConfigError("variants: every entry must be a mapping");
+    }
+  }
+  std::vector<json> points{json::object()};
+  if (r["grid"]) {
+    if (!r["grid"].IsMap()) throw ConfigError("grid: must map dotted run-config keys to lists");
+    for (const auto& entry : r["grid"]) {
+      const std::string key = entry.first.as<std::string>();
+      if (!entry.second.IsSequence() || entry.second.size() == 0) {
+        throw ConfigError("grid." + key + ": must be a non-empty list of values");
+      }
+      std::vector<json> expanded;
+      for (const json& point : points) {
+        for (const auto& value : entry.second) {
+          json next = point;
+          set_dotted(next, key, to_json(value));
+          expanded.push_back(next);
+        }
+      }
+      points = std::move(expanded);
+    }
+  }
+  long long first_seed = 0, seed_count = 1;
+  if (r["seeds"]) {
+    const YAML::Node& seeds = r["seeds"];
+    if (!seeds.IsMap()) throw ConfigError("seeds: must be {first: N, count: N}");
+    for (const auto& entry : seeds) {
+      const std::string key = entry.first.as<std::string>();
+      if (key != "first" && key != "count") throw ConfigError("seeds." + key + ": unknown key (known: count, first)");
+    }
+    if (seeds["first"] && !YAML::convert<long long>::decode(seeds["first"], first_seed)) {
+      throw ConfigError("seeds.first: must be an integer");
+    }
+    if (seeds["count"] && (!YAML::convert<long long>::decode(seeds["count"], seed_count) || seed_count < 1)) {
+      throw ConfigError("seeds.count: must be an integer >= 1");
+    }
+    if (first_seed < 0) throw ConfigError("seeds.first: must be >= 0");
+  }
+  for (size_t v = 0; v < variants.size(); ++v) {
+    for (const json& point : points) {
+      for (long long seed = first_seed; seed < first_seed + seed_count; ++seed) {
+        Episode episode;
+        episode.params = variants[v];
+        episode.params.merge_patch(point);
+        episode.params["seed"] = seed;
+        json full = base;
+        full.merge_patch(episode.params);
+        try {
+          apply_run_config(full.dump(), episode.spec);
+        } catch (const ConfigError& error) {
+          throw ConfigError(std::string(error.what()) + " (variants[" + std::to_string(v) + "], " +
+                            flatten(point) + ")");
+        }
+        episode.key = episode.params.dump();
+        experiment.episodes.push_back(std::move(episode));
+      }
+    }
+  }
+  return experiment;
+}
+
+Experiment load_experiment_file(const std::string& path) {
+  return load_experiment(read_text(path, "config"));
+}
+
+std::vector<json> read_results(const std::string& results_path) {
+  std::vector<json> rows;
+  std::ifstream in(results_path, std::ios::binary);
+  if (!in) return rows;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line: dropped
+    try {
+      rows.push_back(json::parse(text.substr(start, end - start)));
+    } catch (const json::exception&) {
+      // Only whole lines are ever written; a line that does not parse is not ours.
+      throw ConfigError("results: line " + std::to_string(rows.size() + 1) + " of '" + results_path +
+                        "' is not a JSON row");
+    }
+    start = end + 1;
+  }
+  return rows;
+}
+
+int run_sweep(const Experiment& experiment, const std::string& out_dir, const SweepOptions& options) {
+  const fs::path dir(out_dir);
+  fs::create_directories(dir);
+  const fs::path config_path = dir / "config.yaml";
+  if (fs::exists(config_path)) {
+    if (read_text(config_path.string(), "out") != experiment.config_text) {
+      throw ConfigError("out: '" + out_dir + "' holds the results of another experiment config");
+    }
+  } else {
+    write_text(config_path, experiment.config_text);
+  }
+  write_text(dir / "meta.json",
+             json{{"git_commit", git_commit()},
+                  {"machine", json::parse(machine_description())},
+                  {"experiment", experiment.name},
+                  {"episodes", experiment.episodes.size()}}
+                 .dump(2) + "\n");
+
+  // Resume: keep whole rows, drop a torn tail, skip finished keys.
+  const fs::path results_path = dir / "results.jsonl";
+  const std::vector<json> existing = read_results(results_path.string());
+  if (fs::exists(results_path)) {
+    std::uintmax_t whole = 0;
+    for (const json& row : existing) whole += row.dump().size() + 1;
+    if (fs::file_size(results_path) != whole) fs::resize_file(results_path, whole);
+  }
+  std::set<std::string> done;
+  for (const json& row : existing) done.insert(row.at("key").get<std::string>());
+  std::vector<const Episode*> todo;
+  for (size_t k = 0; k < experiment.episodes.size(); ++k) {
+    if (static_cast<int>(k % options.shard_count) != options.shard_index - 1) continue;
+    if (done.count(experiment.episodes[k].key) == 0) todo.push_back(&experiment.episodes[k]);
+  }
+
+  const int fd = ::open(results_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) throw ConfigError("out: cannot open '" + results_path.string() + "'");
+  struct Worker {
+    pid_t pid;
+    int pipe_fd;
+    const Episode* episode;
+    std::string output;
+  };
+  std::vector<Worker> workers;
+  size_t next = 0, finished = 0;
+  const auto start = std::chrono::steady_clock::now();
+  // A bar redrawn in place on a terminal; elsewhere (logs, CI) a line every 10 s and at the end.
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  double last_line = -1e9;
+  auto progress = [&] {
+    if (!options.progress) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!terminal && finished != todo.size() && elapsed - last_line < 10.0) return;
+    last_line = elapsed;
+    const double rate = elapsed > 0 ? finished / elapsed : 0.0;
+    const double left = rate > 0 ? (todo.size() - finished) / rate : 0.0;
+    std::fprintf(stderr, "%s  %zu/%zu episodes, %.1f per s, %.0f s left   %s", terminal ? "\r" : "",
+                 finished, todo.size(), rate, left, terminal && finished != todo.size() ? "" : "\n");
+  };
+  progress();
+  while (finished < todo.size()) {
+    while (next < todo.size() && static_cast<int>(workers.size()) < options.jobs) {
+      int fds[2];
+      if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+      std::cout.flush();
+      std::cerr.flush();
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error("fork failed");
+      if (pid == 0) {  // the worker: one episode, its row on the pipe
+        ::close(fds[0]);
+        const std::string line = episode_row(*todo[next]).dump();
+        size_t written = 0;
+        while (written < line.size()) {
+          const ssize_t n = ::write(fds[1], line.data() + written, line.size() - written);
+          if (n <= 0) ::_exit(3);
+          written += static_cast<size_t>(n);
+        }
+        ::_exit(0);
+      }
+      ::close(fds[1]);
+      workers.push_back({pid, fds[0], todo[next], {}});
+      ++next;
+    }
+    std::vector<pollfd> polls;
+    for (const Worker& w : workers) polls.push_back({w.pipe_fd, POLLIN, 0});
+    ::poll(polls.data(), polls.size(), -1);
+    for (size_t k = 0; k < workers.size();) {
+      Worker& w = workers[k];
+      if (polls[k].revents == 0) {
+        ++k;
+        continue;
+      }
+      char buffer[65536];
+      const ssize_t n = ::read(w.pipe_fd, buffer, sizeof buffer);
+      if (n > 0) {
+        w.output.append(buffer, static_cast<size_t>(n));
+        ++k;
+        continue;
+      }
+      ::close(w.pipe_fd);
+      int status = 0;
+      ::waitpid(w.pid, &status, 0);
+      json row;
+      bool parsed = false;
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        try {
+          row = json::parse(w.output);
+          parsed = true;
+        } catch (const json::exception&) {
+        }
+      }
+      if (!parsed) {  // a crashed episode is a row too; the sweep goes on
+        row = json{{"key", w.episode->key}, {"params", w.episode->params}, {"status", "error"}};
+        row["message"] = WIFSIGNALED(status)
+                             ? "worker killed by signal " + std::to_string(WTERMSIG(status))
+                             : "worker exited with code " + std::to_string(WEXITSTATUS(status));
+      }
+      append_row(fd, row);
+      ++finished;
+      progress();
+      polls.erase(polls.begin() + static_cast<long>(k));
+      workers.erase(workers.begin() + static_cast<long>(k));
+    }
+  }
+  ::close(fd);
+  return static_cast<int>(todo.size());
+}
+
+void merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
+  const std::string config = read_text((fs::path(shard_dirs[0]) / "config.yaml").string(), "merge");
+  std::set<std::string> keys;
+  std::vector<json> rows;
+  for (const std::string& shard : shard_dirs) {
+    if (read_text((fs::path(shard) / "config.yaml").string(), "merge") != config) {
+      throw ConfigError("merge: '" + shard + "' holds another experiment config than '" + shard_dirs[0] + "'");
+    }
+    for (const json& row : read_results((fs::path(shard) / "results.jsonl").string())) {
+      if (keys.insert(row.at("key").get<std::string>()).second) rows.push_back(row);
+    }
+  }
+  fs::create_directories(out_dir);
+  write_text(fs::path(out_dir) / "config.yaml", config);
+  if (fs::exists(fs::path(shard_dirs[0]) / "meta.json")) {
+    fs::copy_file(fs::path(shard_dirs[0]) / "meta.json", fs::path(out_dir) / "meta.json",
+                  fs::copy_options::overwrite_existing);
+  }
+  std::string text;
+  for (const json& row : rows) text += row.dump() + "\n";
+  write_text(fs::path(out_dir) / "results.jsonl", text);
+}
+
+std::string report_markdown(const std::vector<json>& rows) {
+  struct Group {
+    std::string label;
+    int episodes = 0, failed = 0, success = 0, safe = 0;
+    std::vector<double> d2g, steps, hz;
+  };
+  std::map<std::string, Group> groups;
+  std::vector<std::string> order;
+  for (const json& row : rows) {
+    json params = row.at("params");
+    params.erase("seed");
+    const std::string id = params.dump();
+    if (groups.count(id) == 0) {
+      order.push_back(id);
+      groups[id].label = flatten(params);
+    }
+    Group& g = groups[id];
+    ++g.episodes;
+    if (row.value("status", "") != "ok") {
+      ++g.failed;
+      continue;
+    }
+    const json& m = row.at("metrics");
+    g.success += m.at("success").get<bool>();
+    g.safe += m.at("safe").get<bool>();
+    g.d2g.push_back(m.at("d2g").get<double>());
+    g.steps.push_back(m.at("steps").get<double>());
+    if (m.at("planning_hz").get<double>() > 0) g.hz.push_back(m.at("planning_hz").get<double>());
+  }
+  auto mean_std = [](const std::vector<double>& x) {
+    if (x.empty()) return std::string("-");
+    double mean = 0.0;
+    for (double v : x) mean += v;
+    mean /= x.size();
+    double var = 0.0;
+    for (double v : x) var += (v - mean) * (v - mean);
+    const double sd = x.size() > 1 ? std::sqrt(var / (x.size() - 1)) : 0.0;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1f +- %.1f", mean, sd);
+    return std::string(text);
+  };
+  std::ostringstream out;
+  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G [px] | TS [steps] | planning [Hz] | failed |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& id : order) {
+    const Group& g = groups.at(id);
+    const int ok = g.episodes - g.failed;
+    char suc[16] = "-", safe[16] = "-", hz[32] = "-";
+    if (ok > 0) {
+      std::snprintf(suc, sizeof suc, "%.0f", 100.0 * g.success / ok);
+      std::snprintf(safe, sizeof safe, "%.0f", 100.0 * g.safe / ok);
+    }
+    if (!g.hz.empty()) {
+      double mean = 0.0;
+      for (double v : g.hz) mean += v;
+      std::snprintf(hz, sizeof hz, "%.0f", mean / g.hz.size());
+    }
+    out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
+        << mean_std(g.d2g) << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
+  }
+  out << "\nSUC and SAFE over the episodes that ran; D2G and TS: mean +- sample standard deviation; "
+         "planning: mean rate over episodes that planned.\n";
+  return out.str();
+}
+
+}  // namespace hipbot::experiments

@@ -1,0 +1,170 @@
+// Experiment sweeps: expansion and validation, resume after SIGKILL, shards, the report.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "experiments/run_config.h"
+#include "experiments/sweep.h"
+
+namespace hipbot::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* kSmall = R"(name: small
+base: {world: {max_steps: 150}}
+variants:
+  - {method: rmpflow}
+  - {method: hipbot, cost: {horizon: 10}}
+grid:
+  env: [box, maze]
+seeds: {first: 3, count: 6}
+)";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hipbot_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// The deterministic columns of every row, by key; fails on duplicate keys.
+std::map<std::string, json> deterministic_rows(const fs::path& dir) {
+  std::map<std::string, json> rows;
+  for (const json& row : read_results((dir / "results.jsonl").string())) {
+    json m = row.at("metrics");
+    for (const char* timing : {"planning_hz", "latency_mean_ms", "latency_p95_ms"}) m.erase(timing);
+    EXPECT_TRUE(rows.emplace(row.at("key").get<std::string>(), m).second) << "duplicate " << row.at("key");
+  }
+  return rows;
+}
+
+SweepOptions quiet(int jobs = 1) {
+  SweepOptions options;
+  options.jobs = jobs;
+  options.progress = false;
+  return options;
+}
+
+TEST(Sweep, ExpandsVariantsGridAndSeeds) {
+  const Experiment e = load_experiment(kSmall);
+  ASSERT_EQ(e.episodes.size(), 2u * 2u * 6u);
+  std::set<std::string> keys;
+  for (const Episode& episode : e.episodes) keys.insert(episode.key);
+  EXPECT_EQ(keys.size(), e.episodes.size());
+  const Episode& first = e.episodes.front();
+  EXPECT_EQ(first.params.at("seed"), 3);
+  EXPECT_EQ(first.spec.world.max_steps, 150);
+  EXPECT_EQ(first.spec.method, "rmpflow");
+  EXPECT_EQ(e.episodes[6].spec.env, "maze");
+  EXPECT_EQ(e.episodes.back().spec.cost.horizon, 10);
+}
+
+TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
+  struct Case { const char* yaml; const char* key; };
+  const Case cases[] = {
+      {"nme: x", "nme"},
+      {"grid: {env: box}", "grid.env"},
+      {"grid: {cost.horizon: [5, 0]}", "cost.horizon"},
+      {"variants: [{method: hipbot, cost: {horizn: 3}}]", "cost.horizn"},
+      {"base: {world: {dt: -1}}", "world.dt"},
+      {"seeds: {count: 0}", "seeds.count"},
+      {"seeds: {firs: 1}", "seeds.firs"},
+      {"variants: []", "variants"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.yaml);
+    try {
+      load_experiment(c.yaml);
+      ADD_FAILURE() << "accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_EQ(std::string(error.what()).rfind(std::string(c.key) + ":", 0), 0u) << error.what();
+    }
+  }
+}
+
+TEST(Sweep, ResumesAfterSigkillWithTheSameRows) {
+  const Experiment e = load_experiment(kSmall);
+  const fs::path reference = fresh_dir("reference"), killed = fresh_dir("killed");
+  run_sweep(e, reference.string(), quiet(2));
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    run_sweep(e, killed.string(), quiet(1));
+    ::_exit(0);
+  }
+  // Kill it half way: once a few rows are on disk.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(killed / "results.jsonl") && read_results((killed / "results.jsonl").string()).size() >= 5) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  const size_t before = read_results((killed / "results.jsonl").string()).size();
+  EXPECT_GE(before, 5u);
+  EXPECT_LT(before, e.episodes.size()) << "killed too late to test resuming";
+  // A torn line as a crash in the middle of a write would leave it.
+  std::ofstream(killed / "results.jsonl", std::ios::app) << R"({"key": "half a ro)";
+  const int ran = run_sweep(e, killed.string(), quiet(2));
+  EXPECT_EQ(static_cast<size_t>(ran), e.episodes.size() - before);
+  EXPECT_EQ(deterministic_rows(killed), deterministic_rows(reference));
+  EXPECT_EQ(run_sweep(e, killed.string(), quiet(2)), 0) << "nothing left to run";
+  fs::remove_all(reference);
+  fs::remove_all(killed);
+}
+
+TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
+  const Experiment e = load_experiment(kSmall);
+  const fs::path whole = fresh_dir("whole"), merged = fresh_dir("merged");
+  run_sweep(e, whole.string(), quiet(2));
+  std::vector<std::string> shards;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path shard = fresh_dir("shard" + std::to_string(i));
+    SweepOptions options = quiet(2);
+    options.shard_index = i;
+    options.shard_count = 3;
+    run_sweep(e, shard.string(), options);
+    shards.push_back(shard.string());
+  }
+  merge_sweeps(shards, merged.string());
+  EXPECT_EQ(deterministic_rows(merged), deterministic_rows(whole));
+  // Another experiment's folder is refused, by run and by merge.
+  const Experiment other = load_experiment(std::string(kSmall) + "# changed\n");
+  EXPECT_THROW(run_sweep(other, whole.string(), quiet()), ConfigError);
+  const fs::path foreign = fresh_dir("foreign");
+  run_sweep(load_experiment("variants: [{method: rmpflow}]\nbase: {world: {max_steps: 5}}\n"),
+            foreign.string(), quiet());
+  EXPECT_THROW(merge_sweeps({shards[0], foreign.string()}, merged.string()), ConfigError);
+  for (const auto& dir : {whole, merged, foreign}) fs::remove_all(dir);
+  for (const auto& dir : shards) fs::remove_all(dir);
+}
+
+TEST(Sweep, ReportAgainstHandComputedNumbers) {
+  auto row = [](int seed, bool success, bool safe, double d2g, int steps, double hz) {
+    return json{{"key", std::to_string(seed)},
+                {"params", {{"method", "hipbot"}, {"seed", seed}}},
+                {"status", "ok"},
+                {"metrics", {{"success", success}, {"safe", safe}, {"d2g", d2g}, {"steps", steps}, {"planning_hz", hz}}}};
+  };
+  std::vector<json> rows{row(1, true, true, 10.0, 100, 1000.0), row(2, false, true, 20.0, 500, 3000.0),
+                         row(3, false, false, 30.0, 300, 2000.0)};
+  rows.push_back(json{{"key", "4"}, {"params", {{"method", "hipbot"}, {"seed", 4}}}, {"status", "error"}, {"message", "boom"}});
+  const std::string table = report_markdown(rows);
+  // 3 episodes ran, 1 failed: SUC 1/3, SAFE 2/3; D2G 20 +- 10 (sample std), TS 300 +- 200, 2000 Hz.
+  EXPECT_NE(table.find("| method=hipbot | 4 | 33 | 67 | 20.0 +- 10.0 | 300.0 +- 200.0 | 2000 | 1 |"),
+            std::string::npos)
+      << table;
+}
+
+}  // namespace
+}  // namespace hipbot::experiments
