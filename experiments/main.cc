@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
   experiment->add_option("--out", experiment_out, "output folder (resumes what it holds)")->required();
   experiment->add_option("--jobs", jobs, "worker processes")->check(CLI::Range(1, 256));
   experiment->add_option("--shard", shard, "i/N: run the i-th of N disjoint slices");
+  bool validate_only = false;
+  experiment->add_flag("--validate-only", validate_only, "check the file and count its episodes, run none");
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "Tables of an experiment folder (writes DIR/report.md)");
@@ -206,6 +208,10 @@ int main(int argc, char** argv) {
         return 2;
       }
       const auto sweep = hipbot::experiments::load_experiment_file(experiment_file);
+      if (validate_only) {
+        std::cout << experiment_file << ": valid, " << sweep.episodes.size() << " episodes\n";
+        return 0;
+      }
       const int ran = hipbot::experiments::run_sweep(sweep, experiment_out, options);
       std::cerr << sweep.episodes.size() << " episodes in the experiment, " << ran
                 << " run now; results in " << experiment_out << "/results.jsonl\n";

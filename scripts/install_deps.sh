@@ -16,7 +16,7 @@ packages=(
   libcli11-dev             # command line
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmarks
-  python3-numpy python3-matplotlib python3-pot  # side-by-side POT script, plots
+  python3-numpy python3-matplotlib python3-pot python3-yaml  # POT script, plots, reports
   clang libclang-rt-14-dev  # the AddressSanitizer/UBSan configuration
 )
 
