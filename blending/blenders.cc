@@ -92,8 +92,13 @@ Eigen::VectorXd CemBlender::sample(const Eigen::VectorXd& mean, double spread) {
 Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
   const int n = evaluator_.experts(state);
   const bool dirichlet = options_.distribution == BlenderOptions::Distribution::kDirichlet;
+  const Eigen::VectorXd uniform = dirichlet ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd::Ones(n);
   if (mean_.size() != n) {
-    mean_ = dirichlet ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd::Ones(n);
+    mean_ = uniform;
+  } else if (dirichlet) {
+    mean_ = (1.0 - options_.warm_start_mix) * mean_ + options_.warm_start_mix * uniform;
+  } else {  // towards 1 in log space
+    mean_ = ((1.0 - options_.warm_start_mix) * mean_.array().log()).exp().matrix();
   }
   double spread = options_.initial_spread;
   const int population = std::max(1, options_.population);

@@ -38,8 +38,15 @@ struct BlenderOptions {
   int population = 30;
   int elites = 6;
   int iterations = 3;
-  double initial_spread = 1.0;  // Dirichlet: 1 / concentration; log-normal: std of log beta
+  // Dirichlet: 1 / concentration; log-normal: std of log beta. 0.05 (concentration 20): on the
+  // static box and maze, 20 seeds, h = 25 / 50, spread 1.0 succeeded 100 / 40 % (box) and
+  // 40 / 35 % (maze), spread 0.05 100 / 100 % and 80 / 95 % (experiments at commit of this line).
+  double initial_spread = 0.05;
   double spread_floor = 0.02;   // lower bound on the refitted spread; 0 allows a point mass
+  // Warm start: each plan starts from the previous mean moved this far towards the uniform blend
+  // (all temperatures equal). Without it a Dirichlet mean that reached a vertex (one expert) can
+  // never leave it: its other concentrations vanish.
+  double warm_start_mix = 0.1;
   std::uint64_t seed = 0;
 };
 

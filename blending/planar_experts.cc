@@ -68,8 +68,14 @@ ConfigRmp PlanarExpertBank::expert_rmp(int i, const envs::Vec2& q_px, const envs
       return rmp;
     }
     default: {
-      const ObstacleField field(obstacles.at(static_cast<size_t>(i) - 4), unit);
-      const experts::TaskState task = experts::distance_task(q, qdot, field, robot_radius / unit, 1.0);
+      const envs::PlanarObstacle& obstacle = obstacles.at(static_cast<size_t>(i) - 4);
+      const ObstacleField field(obstacle, unit);
+      // A moving obstacle makes the task map time-dependent: x = d(q - c(t)). With the velocity
+      // relative to the obstacle, v = qdot - cdot, xdot = J v and xddot = J qddot + v^T H v, so
+      // the distance task evaluated at v gives both (an obstacle closing in on a robot at rest is
+      // an approach, as it should be).
+      const ConfigVector relative = qdot - as_config(obstacle.velocity / unit);
+      const experts::TaskState task = experts::distance_task(q, relative, field, robot_radius / unit, 1.0);
       experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params_.collision),
                             1.0, rmp);
       return rmp;

@@ -215,6 +215,7 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
   hipbi.integer("iterations", s.blender.iterations, 1, 10000);
   hipbi.non_negative("initial_spread", s.blender.initial_spread);
   hipbi.non_negative("spread_floor", s.blender.spread_floor);
+  hipbi.number("warm_start_mix", s.blender.warm_start_mix, -1e-300, 1.0);
   hipbi.finish();
   if (s.blender.elites > s.blender.population) throw ConfigError("hipbi.elites: must be <= hipbi.population");
 

@@ -73,8 +73,9 @@ hipbi:                   # the CEM blender
   population: 30
   elites: 6
   iterations: 3
-  initial_spread: 1.0
+  initial_spread: 0.05   # Dirichlet: 1 / concentration; lognormal: std of log beta
   spread_floor: 0.02
+  warm_start_mix: 0.1    # each plan starts from the last mean moved this far towards uniform
 
 episode:
   mode: sync             # sync | async-sim | async-real

@@ -134,6 +134,25 @@ TEST(ClosedLoop, ThreadedRolloutsGiveTheSameCostMatrix) {
   }
 }
 
+TEST(ClosedLoop, CollisionExpertSeesAnObstacleClosingIn) {
+  // A robot at rest and an obstacle moving towards it: the collision expert must push away, as it
+  // does for a robot moving towards a still obstacle at the same relative velocity.
+  const PlanarExpertBank bank;
+  envs::PlanarObstacle moving;
+  moving.radius = 20.0;
+  moving.centre = envs::Vec2(100.0, 0.0);
+  moving.velocity = envs::Vec2(-50.0, 0.0);
+  envs::PlanarObstacle still = moving;
+  still.velocity = envs::Vec2::Zero();
+  const int collision = static_cast<int>(PlanarExpert::kFirstObstacle);
+  const envs::Vec2 closing = bank.expert_action(collision, envs::Vec2::Zero(), envs::Vec2::Zero(),
+                                                envs::Vec2(0, 100), {moving}, 10.0);
+  const envs::Vec2 approaching = bank.expert_action(collision, envs::Vec2::Zero(), envs::Vec2(50.0, 0.0),
+                                                    envs::Vec2(0, 100), {still}, 10.0);
+  EXPECT_LT(closing.x(), 0.0);
+  EXPECT_LT((closing - approaching).norm(), 1e-9 * approaching.norm());
+}
+
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
   BoxSetup s(envs::make_box_world({}, 1), 10);
   try {

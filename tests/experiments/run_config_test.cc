@@ -27,7 +27,7 @@ std::string describe(const PlanarRunSpec& s) {
     << s.blender.reg_m << s.blender.expert_prior << s.blender.agent_prior
     << static_cast<int>(s.blender.normalisation) << static_cast<int>(s.blender.distribution)
     << s.blender.population << s.blender.elites << s.blender.iterations << s.blender.initial_spread
-    << s.blender.spread_floor << static_cast<int>(s.episode.mode) << s.episode.replan_every
+    << s.blender.spread_floor << s.blender.warm_start_mix << static_cast<int>(s.episode.mode) << s.episode.replan_every
     << s.episode.real_time_factor << static_cast<int>(s.episode.latency.kind)
     << s.episode.latency.factor << s.episode.latency.fixed_s;
   return o.str();
