@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include <thread>
 
 #include "experiments/run_config.h"
+#include "solvers/solver_registry.h"
 
 #ifndef HIPBOT_GIT_COMMIT
 #define HIPBOT_GIT_COMMIT "unknown"
@@ -151,6 +153,19 @@ json episode_row(const Episode& episode) {
   return row;
 }
 
+// Blender and solver names are checked before anything runs, not when an episode meets them.
+void check_names(const PlanarRunSpec& spec) {
+  const auto blenders = blending::blender_names();
+  if (std::find(blenders.begin(), blenders.end(), spec.method) == blenders.end()) {
+    std::string known;
+    for (const auto& name : blenders) known += (known.empty() ? "" : ", ") + name;
+    throw ConfigError("method: unknown blender '" + spec.method + "' (known: " + known + ")");
+  }
+  if (spec.method == "hipbot" && solvers::SolverRegistry::instance().find(spec.solver) == nullptr) {
+    throw ConfigError("solver: unknown or unavailable solver '" + spec.solver + "'");
+  }
+}
+
 }  // namespace
 
 Experiment load_experiment(const std::string& yaml_text) {
@@ -231,6 +246,7 @@ Experiment load_experiment(const std::string& yaml_text) {
         full.merge_patch(episode.params);
         try {
           apply_run_config(full.dump(), episode.spec);
+          check_names(episode.spec);
         } catch (const ConfigError& error) {
           throw ConfigError(std::string(error.what()) + " (variants[" + std::to_string(v) + "], " +
                             flatten(point) + ")");

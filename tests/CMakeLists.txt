@@ -66,7 +66,8 @@ hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
 # Every shipped experiment file loads and validates.
-foreach(config quick table1_static table2_dynamic)
+foreach(config quick table1_static table2_dynamic stress_methods stress_hipbot horizon_ablation
+               solver_ablation reach_ablation)
   add_test(NAME experiment_config_${config}_validates
            COMMAND ${HIPBOT_CLI} experiment ${PROJECT_SOURCE_DIR}/experiments/configs/${config}.yaml
                    --out ${CMAKE_CURRENT_BINARY_DIR}/validate_${config} --validate-only)

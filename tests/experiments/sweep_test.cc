@@ -80,6 +80,8 @@ TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
       {"seeds: {count: 0}", "seeds.count"},
       {"seeds: {firs: 1}", "seeds.firs"},
       {"variants: []", "variants"},
+      {"variants: [{method: hipbo}]", "method"},
+      {"variants: [{method: hipbot, solver: sinkhorn_fast}]", "solver"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);
