@@ -58,7 +58,18 @@ void PlanarWorld::step(const Vec2& acceleration) {
     std::normal_distribution<double> kick(0.0, config_.obstacle_accel_noise * std::sqrt(config_.dt));
     for (PlanarObstacle& o : obstacles_) o.velocity += Vec2(kick(noise_), kick(noise_));
   }
-  for (PlanarObstacle& o : obstacles_) o.centre += o.velocity * config_.dt;
+  for (PlanarObstacle& o : obstacles_) {
+    o.centre += o.velocity * config_.dt;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (o.centre[axis] < o.bounds_min[axis]) {
+        o.centre[axis] = 2.0 * o.bounds_min[axis] - o.centre[axis];
+        o.velocity[axis] = -o.velocity[axis];
+      } else if (o.centre[axis] > o.bounds_max[axis]) {
+        o.centre[axis] = 2.0 * o.bounds_max[axis] - o.centre[axis];
+        o.velocity[axis] = -o.velocity[axis];
+      }
+    }
+  }
   state_.time += config_.dt;
   ++state_.step;
 }
@@ -90,7 +101,11 @@ PlanarWorld make_box_world(const BoxWorldConfig& config, std::uint64_t seed) {
   box.shape = PlanarObstacle::Shape::kBox;
   box.centre = centre;
   box.half_size = config.box_size / 2.0;
-  if (config.box_speed > 0.0) box.velocity = config.box_speed * random_direction(rng);
+  if (config.box_speed > 0.0) {
+    box.velocity = Vec2(0.0, std::bernoulli_distribution(0.5)(rng) ? config.box_speed : -config.box_speed);
+    box.bounds_min.y() = centre.y() - config.box_travel;
+    box.bounds_max.y() = centre.y() + config.box_travel;
+  }
   return PlanarWorld(config.world, start, goal, {box}, rng());
 }
 

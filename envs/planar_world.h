@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct PlanarObstacle {
   double radius = 0.0;                // circle
   Vec2 half_size = Vec2::Zero();      // box: half width, half height
   Vec2 velocity = Vec2::Zero();       // px/s
+  // Its centre bounces off these bounds (true motion only; the prediction model does not know).
+  Vec2 bounds_min = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  Vec2 bounds_max = Vec2::Constant(std::numeric_limits<double>::infinity());
 
   // Where the constant-velocity model puts it after `seconds`.
   PlanarObstacle predicted(double seconds) const;
@@ -94,7 +98,11 @@ struct BoxWorldConfig {
   double start_offset = 170.0;        // px from the box centre, along x
   double goal_offset = 135.0;         // px from the box centre, on the other side
   double lateral_jitter = 30.0;       // px: start and goal y are centre +- up to this
-  double box_speed = 0.0;             // px/s, dynamic box (direction drawn from the seed)
+  double box_speed = 0.0;             // px/s, dynamic box: across the start-goal line, up or down
+  // px: the moving box bounces within centre +- this in y. 20 px keeps the straight line blocked
+  // at all times (half height 60 > 20 + the 30 px jitter of start and goal), as the paper's
+  // dynamic box does (RMPflow 0 %): on 30 seeds, 20 px gave RMPflow 0 %, 60 px 57 %.
+  double box_travel = 20.0;
 };
 PlanarWorld make_box_world(const BoxWorldConfig& config, std::uint64_t seed);
 

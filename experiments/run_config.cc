@@ -143,6 +143,7 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
   box.non_negative("start_offset", s.box.start_offset);
   box.non_negative("goal_offset", s.box.goal_offset);
   box.non_negative("lateral_jitter", s.box.lateral_jitter);
+  box.non_negative("travel", s.box.box_travel);
   box.finish();
 
   Section maze = top.child("maze");

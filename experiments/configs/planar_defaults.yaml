@@ -23,6 +23,7 @@ box:                     # the box world
   start_offset: 170.0    # start: this far from the box centre, on a random side
   goal_offset: 135.0     # goal: this far on the other side
   lateral_jitter: 30.0   # start and goal y within this of the centre line
+  travel: 20.0           # dynamic: the box moves up or down and bounces within centre +- this
 
 maze:                    # the maze world
   obstacles: 15

@@ -75,6 +75,23 @@ TEST(PlanarWorld, BoxWorldBlocksTheStraightLine) {
   EXPECT_LT(left, 35);  // both sides occur
 }
 
+TEST(PlanarWorld, DynamicBoxBouncesAndKeepsBlocking) {
+  BoxWorldConfig config;
+  config.box_speed = 10.0;
+  PlanarWorld world = make_box_world(config, 3);
+  const double centre_y = config.world.height / 2.0;
+  double lowest = 1e9, highest = -1e9;
+  for (int step = 0; step < 500; ++step) {  // 25 s: 250 px of travel at 10 px/s
+    world.step(Vec2::Zero());
+    lowest = std::min(lowest, world.obstacles()[0].centre.y());
+    highest = std::max(highest, world.obstacles()[0].centre.y());
+  }
+  EXPECT_GE(lowest, centre_y - config.box_travel - 1e-9);
+  EXPECT_LE(highest, centre_y + config.box_travel + 1e-9);
+  EXPECT_GT(highest - lowest, config.box_travel) << "it moved both ways";
+  EXPECT_DOUBLE_EQ(world.obstacles()[0].velocity.x(), 0.0);
+}
+
 TEST(PlanarWorld, MazeIsReproducibleAndKeepsStartAndGoalFree) {
   MazeWorldConfig config;
   config.obstacles = 20;

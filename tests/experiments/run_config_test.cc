@@ -16,7 +16,7 @@ std::string describe(const PlanarRunSpec& s) {
   o << s.env << s.dynamic << s.obstacle_speed << s.obstacle_accel << s.method << s.solver << s.seed
     << s.world.width << s.world.height << s.world.robot_radius << s.world.dt << s.world.max_steps
     << s.world.goal_tolerance << s.box.box_size.transpose() << s.box.start_offset << s.box.goal_offset
-    << s.box.lateral_jitter << s.maze.obstacles << s.maze.min_radius << s.maze.max_radius
+    << s.box.lateral_jitter << s.box.box_travel << s.maze.obstacles << s.maze.min_radius << s.maze.max_radius
     << s.maze.start_goal_distance << s.maze.clear_radius << s.experts.length_unit
     << s.experts.goal.w_u << s.experts.goal.w_l << s.experts.goal.sigma << s.experts.goal.alpha
     << s.experts.goal.gain << s.experts.goal.eta << s.experts.damper.metric << s.experts.damper.gain
