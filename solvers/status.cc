@@ -5,10 +5,11 @@
 
 namespace hipbot::solvers {
 namespace {
-constexpr std::array<std::pair<Status, std::string_view>, 6> kNames{{
+constexpr std::array<std::pair<Status, std::string_view>, 7> kNames{{
     {Status::kConverged, "converged"},
     {Status::kIterationLimit, "iteration_limit"},
     {Status::kTimeLimit, "time_limit"},
+    {Status::kStalled, "stalled"},
     {Status::kNumericalFailure, "numerical_failure"},
     {Status::kInvalidInput, "invalid_input"},
     {Status::kNotAvailable, "not_available"},

@@ -10,6 +10,9 @@ enum class Status {
   kConverged,         // the solver's stopping test (see SolverOptions::tol) was met
   kIterationLimit,    // SolverOptions::max_iter reached first; the plan is the last iterate
   kTimeLimit,         // SolverOptions::time_limit_s reached first; the plan is the last iterate
+  kStalled,           // the backend stopped making progress (e.g. NLopt's ROUNDOFF_LIMITED, a
+                      // failed line search) before its stopping test held; the plan is the last
+                      // iterate, usable with care: its residuals are in OtResult::evaluation
   kNumericalFailure,  // the iteration produced non-finite numbers; the plan must not be used
   kInvalidInput,      // the problem or options were refused; the message names the field
   kNotAvailable,      // the backend was compiled out; the message says which package is missing

@@ -67,7 +67,7 @@ TEST(Registry, UnavailableBackendReportsWhy) {
 }
 
 TEST(Registry, StatusNamesRoundTrip) {
-  for (Status s : {Status::kConverged, Status::kIterationLimit, Status::kTimeLimit,
+  for (Status s : {Status::kConverged, Status::kIterationLimit, Status::kTimeLimit, Status::kStalled,
                    Status::kNumericalFailure, Status::kInvalidInput, Status::kNotAvailable}) {
     EXPECT_EQ(status_from_string(to_string(s)), s);
   }
