@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hipbot::solvers {
 
@@ -16,6 +17,34 @@ double generalized_kl(const Eigen::VectorXd& w, const Eigen::VectorXd& z) {
     }
   }
   return sum;
+}
+
+namespace {
+
+// sum over P_ij > 0 of P_ij (log P_ij - 1) for one column, given log P in `logs`.
+double entropy_sum(const Eigen::Ref<const Eigen::ArrayXd>& p, const Eigen::ArrayXd& logs) {
+  return (p > 0.0).select(p * (logs - 1.0), 0.0).sum();
+}
+
+double objective_from_parts(const OtProblem& problem, double transport_cost, double entropy,
+                            const Eigen::VectorXd& r, const Eigen::VectorXd& c) {
+  double objective = transport_cost + (problem.reg > 0.0 ? problem.reg * entropy : 0.0);
+  if (std::isfinite(problem.reg_m_a)) objective += problem.reg_m_a * generalized_kl(r, problem.a);
+  if (std::isfinite(problem.reg_m_b)) objective += problem.reg_m_b * generalized_kl(c, problem.b);
+  return objective;
+}
+
+}  // namespace
+
+double plan_objective(const OtProblem& problem, const Eigen::MatrixXd& plan) {
+  double entropy = 0.0;
+  if (problem.reg > 0.0) {
+    for (Eigen::Index j = 0; j < plan.cols(); ++j) {
+      entropy += entropy_sum(plan.col(j).array(), plan.col(j).array().log());
+    }
+  }
+  return objective_from_parts(problem, plan.cwiseProduct(problem.C).sum(), entropy,
+                              plan.rowwise().sum(), plan.colwise().sum().transpose());
 }
 
 PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& plan,
@@ -46,23 +75,20 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
   double worst = 0.0;
   if (reg > 0.0) {
     // Column by column with Eigen's vectorised log; entries with P_ij = 0 are masked out
-    // (0 log 0 = 0, and the residual runs over P_ij > 0 only).
+    // (0 log 0 = 0; the residual runs over normal P_ij only, see objective.h).
     Eigen::ArrayXd column(plan.rows());
     for (Eigen::Index j = 0; j < plan.cols(); ++j) {
       const auto p = plan.col(j).array();
       column = p.log();
-      entropy_term += (p > 0.0).select(p * (column - 1.0), 0.0).sum();
+      entropy_term += entropy_sum(p, column);
       if (!entropic_residual) continue;
       const double col_term =
           unbalanced ? problem.reg_m_b * std::log(c[j] / problem.b[j]) : -potentials->g[j];
       column = (C.col(j).array() + reg * column + row_term + col_term).abs();
-      worst = std::max(worst, (p > 0.0).select(column, 0.0).maxCoeff());
+      worst = std::max(worst, (p >= std::numeric_limits<double>::min()).select(column, 0.0).maxCoeff());
     }
-    entropy_term *= reg;
   }
-  eval.objective = eval.transport_cost + entropy_term;
-  if (std::isfinite(problem.reg_m_a)) eval.objective += problem.reg_m_a * generalized_kl(r, problem.a);
-  if (std::isfinite(problem.reg_m_b)) eval.objective += problem.reg_m_b * generalized_kl(c, problem.b);
+  eval.objective = objective_from_parts(problem, eval.transport_cost, entropy_term, r, c);
 
   if (entropic_residual) {
     eval.optimality_residual = worst / reg;

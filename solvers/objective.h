@@ -16,10 +16,13 @@ struct PlanEvaluation {
   // (dropped at reg = 0), KL terms (dropped on an infinite side). For the LP: <P, C>.
   double objective = 0.0;
   // First-order optimality in units of reg:
-  //  - unbalanced: max over P_ij > 0 of
+  // The entropic residuals run over the entries P_ij >= DBL_MIN (2.2e-308): a subnormal entry
+  // has lost significant bits, so its logarithm cannot show stationarity (it carries no mass
+  // the objective can see either).
+  //  - unbalanced: max over those P_ij of
   //      |C_ij + reg log P_ij + reg_m_a log(r_i / a_i) + reg_m_b log(c_j / b_j)| / reg,
   //    with r = P 1, c = P^T 1 (no potentials needed);
-  //  - balanced entropic: max over P_ij > 0 of |C_ij + reg log P_ij - f_i - g_j| / reg, from the
+  //  - balanced entropic: max over those P_ij of |C_ij + reg log P_ij - f_i - g_j| / reg, from the
   //    result's potentials;
   //  - exact LP: max(dual infeasibility max_ij (f_i + g_j - C_ij)+, complementary slackness
   //    max over P_ij > 0 of |C_ij - f_i - g_j|) / max(1, max |C|).
@@ -34,6 +37,9 @@ struct PlanEvaluation {
 // sizes.
 PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& plan,
                              const Potentials* potentials);
+
+// PlanEvaluation::objective alone, for solvers that score many candidate plans (cem_uot).
+double plan_objective(const OtProblem& problem, const Eigen::MatrixXd& plan);
 
 // KLt(w || z) of ot_problem.h; +inf when some w_k > 0 has z_k = 0.
 double generalized_kl(const Eigen::VectorXd& w, const Eigen::VectorXd& z);

@@ -73,6 +73,8 @@ TEST(Sinkhorn, TinyRegWithLargeCostsIsFiniteAndHonest) {
   p.C *= 1e3;
   SolverOptions options;
   options.max_iter = 3000;
+  options.trace = true;  // the stopping test's residual, which sees every entry (the shared
+                         // evaluator skips subnormal ones, objective.h)
   const OtResult plain = registry().solve("sinkhorn_unbalanced", p, options);
   ASSERT_GT(plain.plan.size(), 0);
   EXPECT_TRUE(plain.plan.allFinite());
@@ -86,8 +88,9 @@ TEST(Sinkhorn, TinyRegWithLargeCostsIsFiniteAndHonest) {
   ASSERT_GT(scaled.plan.size(), 0);
   EXPECT_TRUE(scaled.plan.allFinite());
   // Epsilon scaling helps: a smaller residual (or convergence) within the same budget.
-  EXPECT_TRUE(scaled.converged() || *scaled.evaluation->optimality_residual <
-                                        *plain.evaluation->optimality_residual)
+  ASSERT_FALSE(plain.trace.empty());
+  ASSERT_FALSE(scaled.trace.empty());
+  EXPECT_TRUE(scaled.converged() || scaled.trace.back().residual < plain.trace.back().residual)
       << "plain: " << plain.message << "; scaled: " << scaled.message;
   if (scaled.converged()) {
     EXPECT_LE(*scaled.evaluation->optimality_residual, 1e-6);
