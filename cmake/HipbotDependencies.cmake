@@ -42,3 +42,30 @@ else()
   set(HIPBOT_HAVE_LEMON OFF)
   hipbot_backend_missing(exact_lp liblemon-dev)
 endif()
+
+# nlopt_dual: NLopt ships a CMake config in Debian (libnlopt-dev).
+find_package(NLopt 2.6 CONFIG QUIET)
+if(NLopt_FOUND)
+  set(HIPBOT_HAVE_NLOPT ON)
+else()
+  set(HIPBOT_HAVE_NLOPT OFF)
+  hipbot_backend_missing(nlopt_dual libnlopt-dev)
+endif()
+
+# ceres_dual: Ceres 2.1's config (libceres-dev) finds its own glog, SuiteSparse, ...
+find_package(Ceres 2.0 CONFIG QUIET)
+if(Ceres_FOUND)
+  set(HIPBOT_HAVE_CERES ON)
+else()
+  set(HIPBOT_HAVE_CERES OFF)
+  hipbot_backend_missing(ceres_dual libceres-dev)
+endif()
+
+# newton_cholmod: SuiteSparse CHOLMOD (libsuitesparse-dev), through cmake/FindCHOLMOD.cmake.
+find_package(CHOLMOD QUIET)
+if(CHOLMOD_FOUND)
+  set(HIPBOT_HAVE_CHOLMOD ON)
+else()
+  set(HIPBOT_HAVE_CHOLMOD OFF)
+  hipbot_backend_missing(newton_cholmod libsuitesparse-dev)
+endif()

@@ -20,4 +20,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hipbotConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hipbotConfig.cmake ${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake
         DESTINATION ${HIPBOT_CMAKE_DIR})

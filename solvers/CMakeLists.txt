@@ -10,6 +10,9 @@ hipbot_module(solvers SOURCES
   sinkhorn.cc
   builtin_solvers.cc
   random_problems.cc
+  entropic_dual.cc
+  cross_entropy.cc
+  cem_uot.cc
 )
 
 if(HIPBOT_HAVE_LEMON)
@@ -21,6 +24,21 @@ if(HIPBOT_HAVE_IPOPT)
   target_sources(hipbot_solvers PRIVATE ipopt_uot.cc)
   target_link_libraries(hipbot_solvers PRIVATE PkgConfig::IPOPT)
   target_compile_definitions(hipbot_solvers PRIVATE HIPBOT_HAVE_IPOPT)
+endif()
+if(HIPBOT_HAVE_NLOPT)
+  target_sources(hipbot_solvers PRIVATE nlopt_dual.cc)
+  target_link_libraries(hipbot_solvers PRIVATE NLopt::nlopt)
+  target_compile_definitions(hipbot_solvers PRIVATE HIPBOT_HAVE_NLOPT)
+endif()
+if(HIPBOT_HAVE_CERES)
+  target_sources(hipbot_solvers PRIVATE ceres_dual.cc)
+  target_link_libraries(hipbot_solvers PRIVATE Ceres::ceres)
+  target_compile_definitions(hipbot_solvers PRIVATE HIPBOT_HAVE_CERES)
+endif()
+if(HIPBOT_HAVE_CHOLMOD)
+  target_sources(hipbot_solvers PRIVATE newton_cholmod.cc)
+  target_link_libraries(hipbot_solvers PRIVATE CHOLMOD::CHOLMOD)
+  target_compile_definitions(hipbot_solvers PRIVATE HIPBOT_HAVE_CHOLMOD)
 endif()
 if(HIPBOT_HAVE_LEMON AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a false -Wmaybe-uninitialized inside LEMON's SmartDigraph containers.
