@@ -68,26 +68,27 @@ Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixX
   return result.plan;
 }
 
-CemBlender::CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
-    : evaluator_(evaluator), options_(std::move(options)), rng_(options_.seed) {}
+namespace {
 
-Eigen::VectorXd CemBlender::sample(const Eigen::VectorXd& mean, double spread) {
-  const Eigen::Index n = mean.size();
-  Eigen::VectorXd beta(n);
-  if (spread == 0.0) return mean;  // point mass
-  if (options_.distribution == BlenderOptions::Distribution::kDirichlet) {
-    const double concentration = 1.0 / spread;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      std::gamma_distribution<double> gamma(std::max(concentration * mean[i], 1e-6), 1.0);
-      beta[i] = gamma(rng_);
-    }
-    const double total = beta.sum();
-    return total > 0.0 ? Eigen::VectorXd(beta / total) : mean;
-  }
-  std::normal_distribution<double> normal(0.0, spread);
-  for (Eigen::Index i = 0; i < n; ++i) beta[i] = mean[i] * std::exp(normal(rng_));
-  return beta;
+solvers::CrossEntropyOptions search_options(const BlenderOptions& options) {
+  solvers::CrossEntropyOptions search;
+  search.family = options.distribution == BlenderOptions::Distribution::kDirichlet
+                      ? solvers::CrossEntropyOptions::Family::kDirichlet
+                      : solvers::CrossEntropyOptions::Family::kLogNormal;
+  search.population = std::max(1, options.population);
+  search.elites = std::clamp(options.elites, 1, search.population);
+  search.iterations = std::max(1, options.iterations);
+  search.initial_spread = options.initial_spread;
+  search.spread_floor = options.spread_floor;
+  return search;
 }
+
+}  // namespace
+
+CemBlender::CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
+    : evaluator_(evaluator),
+      options_(std::move(options)),
+      search_(search_options(options_), options_.seed) {}
 
 Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
   const int n = evaluator_.experts(state);
@@ -100,47 +101,10 @@ Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::Matrix
   } else {  // towards 1 in log space
     mean_ = ((1.0 - options_.warm_start_mix) * mean_.array().log()).exp().matrix();
   }
-  double spread = options_.initial_spread;
-  const int population = std::max(1, options_.population);
-  const int elites = std::clamp(options_.elites, 1, population);
-  std::vector<Eigen::VectorXd> samples(static_cast<size_t>(population));
-  std::vector<double> costs(static_cast<size_t>(population));
-  std::vector<int> order(static_cast<size_t>(population));
-  for (int iteration = 0; iteration < options_.iterations; ++iteration) {
-    for (int k = 0; k < population; ++k) {
-      samples[k] = sample(mean_, spread);
-      costs[k] = evaluator_.blended_cost(state, samples[k]);
-    }
-    std::iota(order.begin(), order.end(), 0);
-    std::partial_sort(order.begin(), order.begin() + elites, order.end(),
-                      [&](int x, int y) { return costs[x] < costs[y]; });
-    // Refit: the elites' mean, and their spread, floored.
-    Eigen::VectorXd mean = Eigen::VectorXd::Zero(n);
-    for (int e = 0; e < elites; ++e) {
-      mean += dirichlet ? samples[order[e]] : Eigen::VectorXd(samples[order[e]].array().log());
-    }
-    mean /= elites;
-    double fitted = 0.0;
-    if (elites > 1) {
-      if (dirichlet) {
-        // Var(beta_i) = mu_i (1 - mu_i) / (concentration + 1), summed over i.
-        double variance = 0.0;
-        for (int e = 0; e < elites; ++e) variance += (samples[order[e]] - mean).squaredNorm();
-        variance /= (elites - 1);
-        const double spread_of_mean = (mean.array() * (1.0 - mean.array())).sum();
-        fitted = variance > 0.0 ? variance / std::max(spread_of_mean - variance, 1e-12) : 0.0;
-      } else {
-        double variance = 0.0;
-        for (int e = 0; e < elites; ++e) {
-          variance += (samples[order[e]].array().log().matrix() - mean).squaredNorm();
-        }
-        fitted = std::sqrt(variance / ((elites - 1) * n));
-      }
-    }
-    spread = std::max(fitted, options_.spread_floor);
-    mean_ = dirichlet ? mean : Eigen::VectorXd(mean.array().exp());
-  }
-  last_cost_ = evaluator_.blended_cost(state, mean_);
+  const solvers::CrossEntropyOutcome outcome = search_.minimise(
+      mean_, [&](const Eigen::MatrixXd& beta) { return evaluator_.blended_cost(state, beta); });
+  mean_ = outcome.mean.col(0);
+  last_cost_ = outcome.mean_value;
   status_ = "ok";
   (void)current;
   return mean_;

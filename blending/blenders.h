@@ -2,7 +2,8 @@
 // Blenders turn what the planner sees into temperatures beta (n experts x m agents).
 //   rmpflow  FixedBlender: all beta = 1 (myopic RMPflow).
 //   hipbot   OtBlender: beta = the UOT plan of the rollout cost matrix, any registered solver.
-//   hipbi    CemBlender: cross-entropy search over beta scored by blended_cost (HiPBI-style).
+//   hipbi    CemBlender: cross-entropy search over beta scored by blended_cost (HiPBI-style),
+//            with the sampler of solvers/cross_entropy.h that cem_uot also uses.
 // Blenders are registered by name; experiments pick them by name.
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "blending/rollout_evaluator.h"
+#include "solvers/cross_entropy.h"
 #include "solvers/ot_problem.h"
 
 namespace hipbot::blending {
@@ -94,10 +96,9 @@ class CemBlender final : public Blender {
   double last_cost() const { return last_cost_; }
 
  private:
-  Eigen::VectorXd sample(const Eigen::VectorXd& mean, double spread);
   const PlanarRolloutEvaluator& evaluator_;
   BlenderOptions options_;
-  std::mt19937_64 rng_;
+  solvers::CrossEntropySearch search_;  // keeps its random stream across plans
   Eigen::VectorXd mean_;  // warm start: the last plan's mean (Dirichlet: on the simplex)
   double last_cost_ = 0.0;
   std::string status_ = "ok";
