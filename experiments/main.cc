@@ -33,6 +33,7 @@ int list_solvers(bool as_json) {
       item["max_entries"] = caps.max_entries;
       item["interruptible"] = caps.interruptible;
       item["warm_start"] = caps.uses_warm_start;
+      item["approximate"] = caps.approximate;
       nlohmann::json options = nlohmann::json::array();
       for (const auto& spec : caps.options) {
         options.push_back({{"name", spec.name}, {"default", spec.default_value},
@@ -61,7 +62,11 @@ int list_solvers(bool as_json) {
               << ", time limit: "
               << (item["interruptible"].get<bool>() ? "honoured during the solve"
                                                     : "checked before the start only (cannot be interrupted)")
-              << ", warm start: " << (item["warm_start"].get<bool>() ? "yes" : "no") << '\n';
+              << ", warm start: " << (item["warm_start"].get<bool>() ? "yes" : "no")
+              << (item["approximate"].get<bool>()
+                      ? "\n  approximate: converged means the search settled, not optimality"
+                      : "")
+              << '\n';
     for (const auto& o : item["options"]) {
       std::cout << "  option " << o["name"].get<std::string>() << " (default "
                 << o["default"].get<std::string>() << "): " << o["meaning"].get<std::string>()

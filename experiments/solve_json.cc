@@ -204,7 +204,20 @@ std::string result_to_json(const solvers::OtResult& result) {
   write_vector(out, result.potentials.f);
   out << ",\"g\":";
   write_vector(out, result.potentials.g);
-  out << "}}";
+  out << '}';
+  if (!result.trace.empty()) {  // options.trace: one row per check of the stopping test
+    out << ",\"trace\":[";
+    for (size_t k = 0; k < result.trace.size(); ++k) {
+      const solvers::TraceRow& row = result.trace[k];
+      out << (k > 0 ? "," : "") << "{\"iteration\":" << row.iteration << ",\"residual\":";
+      write_number(out, row.residual);
+      out << ",\"time_s\":";
+      write_number(out, row.time_s);
+      out << '}';
+    }
+    out << ']';
+  }
+  out << '}';
   return out.str();
 }
 

@@ -1,5 +1,6 @@
 #include "experiments/solver_comparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -33,17 +34,19 @@ std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cas
     const size_t first_row = rows.size();
     for (const auto& entry : registry.entries()) {
       if (entry.solver == nullptr || !problem_class ||
-          !entry.solver->capabilities().accepts(*problem_class)) {
+          !entry.solver->capabilities().accepts(*problem_class) ||
+          c.problem.C.size() > entry.solver->capabilities().max_entries) {
         continue;
       }
-      ComparisonRow row{c.name, entry.solver->solve(c.problem), std::nan("")};
+      ComparisonRow row{c.name, entry.solver->solve(c.problem), std::nan(""), std::nan("")};
       rows.push_back(std::move(row));
     }
-    // The reference is the converged row with the smallest optimality residual.
+    // The reference is the converged exact row with the smallest optimality residual.
     const ComparisonRow* reference = nullptr;
     for (size_t k = first_row; k < rows.size(); ++k) {
       const solvers::OtResult& result = rows[k].result;
-      if (!result.converged()) continue;
+      const solvers::Solver* solver = registry.find(result.solver);
+      if (!result.converged() || solver == nullptr || solver->capabilities().approximate) continue;
       const double residual = result.evaluation->optimality_residual.value_or(solvers::kInf);
       if (reference == nullptr ||
           residual < reference->result.evaluation->optimality_residual.value_or(solvers::kInf)) {
@@ -51,9 +54,12 @@ std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cas
       }
     }
     for (size_t k = first_row; k < rows.size() && reference != nullptr; ++k) {
-      if (&rows[k] == reference || !rows[k].result.converged()) continue;
+      if (&rows[k] == reference || !rows[k].result.evaluation) continue;
       const Eigen::MatrixXd& plan = reference->result.plan;
       rows[k].plan_difference = (rows[k].result.plan - plan).cwiseAbs().maxCoeff() / plan.sum();
+      const double objective = reference->result.evaluation->objective;
+      rows[k].objective_gap = std::abs(rows[k].result.evaluation->objective - objective) /
+                              std::max(1.0, std::abs(objective));
     }
   }
   return rows;
@@ -61,14 +67,15 @@ std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cas
 
 void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out) {
   char line[512];
-  std::snprintf(line, sizeof line, "| %-48s | %-19s | %-15s | %6s | %10s | %14s | %9s | %9s | %9s |\n",
+  std::snprintf(line, sizeof line,
+                "| %-48s | %-19s | %-15s | %6s | %10s | %14s | %9s | %9s | %9s | %9s |\n",
                 "problem", "solver", "status", "iters", "time [ms]", "objective", "opt.res",
-                "marg.res", "max dP");
+                "marg.res", "max dP", "obj.gap");
   out << line;
   out << "|" << std::string(50, '-') << "|" << std::string(21, '-') << "|" << std::string(17, '-')
       << "|" << std::string(8, '-') << "|" << std::string(12, '-') << "|" << std::string(16, '-')
       << "|" << std::string(11, '-') << "|" << std::string(11, '-') << "|"
-      << std::string(11, '-') << "|\n";
+      << std::string(11, '-') << "|" << std::string(11, '-') << "|\n";
   for (const ComparisonRow& row : rows) {
     const solvers::OtResult& r = row.result;
     const double nan = std::nan("");
@@ -76,13 +83,16 @@ void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out)
     const double opt = r.evaluation ? r.evaluation->optimality_residual.value_or(nan) : nan;
     const double marg = r.evaluation ? r.evaluation->marginal_residual : nan;
     std::snprintf(line, sizeof line,
-                  "| %-48s | %-19s | %-15s | %6d | %10.3f | %14.8g | %9.1e | %9.1e | %9.1e |\n",
+                  "| %-48s | %-19s | %-15s | %6d | %10.3f | %14.8g | %9.1e | %9.1e | %9.1e | %9.1e |\n",
                   row.case_name.c_str(), r.solver.c_str(), std::string(to_string(r.status)).c_str(),
-                  r.iterations, r.time_s * 1e3, objective, opt, marg, row.plan_difference);
+                  r.iterations, r.time_s * 1e3, objective, opt, marg, row.plan_difference,
+                  row.objective_gap);
     out << line;
   }
-  out << "max dP: largest entry of |P - P_ref| / sum(P_ref); P_ref is the problem's converged row "
-         "with the\nsmallest optimality residual; nan for the reference and for unconverged rows.\n";
+  out << "max dP: largest entry of |P - P_ref| / sum(P_ref); obj.gap: |objective - objective_ref| / "
+         "max(1, |objective_ref|).\nP_ref is the problem's converged exact row with the smallest "
+         "optimality residual; nan for the reference\nand for rows without a plan. cem_uot is "
+         "approximate (hipbot solvers): judge it by obj.gap.\n";
 }
 
 }  // namespace hipbot::experiments

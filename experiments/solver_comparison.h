@@ -21,9 +21,11 @@ struct ComparisonRow {
   std::string case_name;
   solvers::OtResult result;
   // Largest |P - P_reference| over the entries, relative to the plan's mass; the reference is the
-  // case's converged row with the smallest optimality residual. NaN for the reference itself
-  // and for unconverged rows.
+  // case's converged, exact (not approximate) row with the smallest optimality residual. NaN for
+  // the reference itself and for rows without a plan.
   double plan_difference = 0.0;
+  // |objective - objective_reference| / max(1, |objective_reference|); NaN likewise.
+  double objective_gap = 0.0;
 };
 
 std::vector<ComparisonCase> default_comparison_cases(std::uint64_t seed);

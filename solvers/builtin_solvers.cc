@@ -1,3 +1,4 @@
+#include "solvers/cem_uot.h"
 #include "solvers/sinkhorn.h"
 #include "solvers/solver_registry.h"
 #ifdef HIPBOT_HAVE_LEMON
@@ -5,6 +6,15 @@
 #endif
 #ifdef HIPBOT_HAVE_IPOPT
 #include "solvers/ipopt_uot.h"
+#endif
+#ifdef HIPBOT_HAVE_NLOPT
+#include "solvers/nlopt_dual.h"
+#endif
+#ifdef HIPBOT_HAVE_CERES
+#include "solvers/ceres_dual.h"
+#endif
+#ifdef HIPBOT_HAVE_CHOLMOD
+#include "solvers/newton_cholmod.h"
 #endif
 
 namespace hipbot::solvers {
@@ -22,6 +32,23 @@ void register_builtin_solvers(SolverRegistry& registry) {
 #else
   registry.add_unavailable("ipopt_uot", "built without Ipopt (Debian package coinor-libipopt-dev)");
 #endif
+#ifdef HIPBOT_HAVE_NLOPT
+  registry.add(std::make_unique<NloptDualSolver>());
+#else
+  registry.add_unavailable("nlopt_dual", "built without NLopt (Debian package libnlopt-dev)");
+#endif
+#ifdef HIPBOT_HAVE_CERES
+  registry.add(std::make_unique<CeresDualSolver>());
+#else
+  registry.add_unavailable("ceres_dual", "built without Ceres (Debian package libceres-dev)");
+#endif
+#ifdef HIPBOT_HAVE_CHOLMOD
+  registry.add(std::make_unique<NewtonCholmodSolver>());
+#else
+  registry.add_unavailable("newton_cholmod",
+                           "built without CHOLMOD (Debian package libsuitesparse-dev)");
+#endif
+  registry.add(std::make_unique<CemUotSolver>());
 }
 
 }  // namespace hipbot::solvers

@@ -24,6 +24,9 @@ struct Capabilities {
   // the backend starts (the backend cannot be interrupted).
   bool interruptible = true;
   bool uses_warm_start = false;
+  // True for sampling-based searches (cem_uot): "converged" then means the search settled, not
+  // that a first-order optimality test held; compare their objective with an exact solver's.
+  bool approximate = false;
   std::vector<OptionSpec> options;
 
   bool accepts(ProblemClass problem_class) const;

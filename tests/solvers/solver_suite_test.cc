@@ -2,6 +2,7 @@
 // shared evaluator's optimality conditions everywhere, refusals for the classes it does not take.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "solvers/objective.h"
@@ -15,6 +16,16 @@ namespace {
 struct Expectation {
   double plan_tolerance;      // relative to the plan's mass, scaled by the fixture's tolerance
   double residual_tolerance;  // on the evaluator's optimality_residual; inf = not promised
+  // Approximate solvers: the objective within this relative gap of the expected plan's, in place
+  // of the plan check (0 = exact solver: the plan is checked).
+  double objective_gap = 0.0;
+  // First-order dual methods compare objective values, which cannot see plan entries more than
+  // ~1e16 below the largest (entropic_dual.h): on such fixtures they may stop short of tol, and
+  // must then say so (stalled or iteration_limit) with the objective still right.
+  bool limited_by_plan_range = false;
+  // L-BFGS on the dual may stop (stalled) within this factor of tol where a line search runs out
+  // of precision; the plan is then checked as if it had converged. 1 = must converge.
+  double may_stall_within = 1.0;
 };
 
 Expectation expectation_for(const std::string& solver) {
@@ -25,9 +36,35 @@ Expectation expectation_for(const std::string& solver) {
       // Interior point: plans to a few 1e-6 of the mass at tol 1e-9; tiny entries are only
       // resolved to the barrier's accuracy, so their log-stationarity is not promised.
       {"ipopt_uot", {100.0, kInf}},
+      {"newton_cholmod", {1.0, 1e-8}},
+      {"nlopt_dual", {1.0, 1e-8, 0.0, true, 10.0}},
+      {"ceres_dual", {1.0, 1e-8, 0.0, true, 10.0}},
+      // Cross-entropy search: documented at 1e-3 relative objective gap on small problems.
+      {"cem_uot", {kInf, kInf, 1e-3}},
   };
   auto it = known.find(solver);
   return it == known.end() ? Expectation{1000.0, kInf} : it->second;
+}
+
+// Converged; or, where the backend documents it, stalled within may_stall_within * tol (1e-9,
+// the default), or an approximate search out of rounds (its plan is then checked all the same).
+bool status_is_acceptable(const Expectation& expect, const OtProblem& problem,
+                          const OtResult& result) {
+  if (result.converged()) return true;
+  if (result.status == Status::kStalled && result.evaluation) {
+    // The residual SolverOptions::tol applies to.
+    const double residual = problem.balanced()
+                                ? result.evaluation->marginal_residual
+                                : result.evaluation->optimality_residual.value_or(kInf);
+    return residual <= expect.may_stall_within * SolverOptions{}.tol;
+  }
+  return expect.objective_gap > 0.0 && result.status == Status::kIterationLimit;
+}
+
+// Largest over smallest positive entry of a plan.
+double plan_range(const Eigen::MatrixXd& plan) {
+  const double smallest = (plan.array() > 0.0).select(plan.array(), kInf).minCoeff();
+  return plan.maxCoeff() / smallest;
 }
 
 class SolverSuite : public ::testing::TestWithParam<std::string> {
@@ -55,7 +92,18 @@ TEST_P(SolverSuite, SharedFixtures) {
       continue;
     }
     ++solved;
-    ASSERT_EQ(result.status, Status::kConverged) << result.message;
+    if (expect.limited_by_plan_range && fixture.expected.size() > 0 &&
+        plan_range(fixture.expected) > 1e16 && !result.converged()) {
+      EXPECT_TRUE(result.status == Status::kStalled || result.status == Status::kIterationLimit)
+          << result.message;
+      ASSERT_TRUE(result.evaluation.has_value());
+      const double expected_objective = plan_objective(fixture.problem, fixture.expected);
+      EXPECT_NEAR(result.evaluation->objective, expected_objective,
+                  1e-12 * std::abs(expected_objective));
+      continue;
+    }
+    ASSERT_TRUE(status_is_acceptable(expect, fixture.problem, result))
+        << to_string(result.status) << ": " << result.message;
     ASSERT_EQ(result.plan.rows(), fixture.problem.rows());
     ASSERT_EQ(result.plan.cols(), fixture.problem.cols());
     EXPECT_TRUE(result.plan.allFinite());
@@ -72,7 +120,12 @@ TEST_P(SolverSuite, SharedFixtures) {
     }
     ASSERT_TRUE(result.evaluation.has_value());
     const double mass = result.plan.sum();
-    if (fixture.expected.size() > 0) {
+    if (fixture.expected.size() > 0 && expect.objective_gap > 0.0) {
+      const double expected_objective = plan_objective(fixture.problem, fixture.expected);
+      EXPECT_LE(std::abs(result.evaluation->objective - expected_objective),
+                expect.objective_gap * std::abs(expected_objective))
+          << "objective " << result.evaluation->objective << " expected " << expected_objective;
+    } else if (fixture.expected.size() > 0) {
       EXPECT_LE((result.plan - fixture.expected).cwiseAbs().maxCoeff(),
                 fixture.plan_tolerance * expect.plan_tolerance * mass)
           << "plan\n" << result.plan << "\nexpected\n" << fixture.expected;
@@ -109,7 +162,24 @@ TEST_P(SolverSuite, RandomShapesMeetTheSharedConditions) {
       SCOPED_TRACE(std::to_string(shape.n) + "x" + std::to_string(shape.m) + " " +
                    std::string(to_string(problem_class)));
       const OtResult result = s->solve(problem);
-      ASSERT_EQ(result.status, Status::kConverged) << result.message;
+      ASSERT_TRUE(status_is_acceptable(expect, problem, result))
+          << to_string(result.status) << ": " << result.message;
+      if (expect.objective_gap > 0.0) {
+        // Approximate: the gap to the exact scaling solver is reported, and bounded when the
+        // search says it converged.
+        const OtResult reference = SolverRegistry::instance().solve(
+            problem.balanced() ? "sinkhorn_balanced" : "sinkhorn_unbalanced", problem);
+        ASSERT_TRUE(reference.converged());
+        const double gap = std::abs(result.evaluation->objective - reference.evaluation->objective) /
+                           std::abs(reference.evaluation->objective);
+        RecordProperty("objective_gap_" + std::to_string(shape.n) + "x" + std::to_string(shape.m),
+                       std::to_string(gap));
+        std::printf("%s %ldx%ld: %s, objective gap %.2e\n", GetParam().c_str(),
+                    static_cast<long>(shape.n), static_cast<long>(shape.m),
+                    std::string(to_string(result.status)).c_str(), gap);
+        if (result.converged()) EXPECT_LE(gap, expect.objective_gap);
+        continue;
+      }
       if (problem.balanced()) {
         EXPECT_LE(result.evaluation->marginal_residual, 1e-8);
       }
