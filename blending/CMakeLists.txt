@@ -1,5 +1,5 @@
 # hipbot::blending — joins experts, worlds and solvers: the expert bank of a world, the rollout
-# cost-matrix evaluator, blenders (RMPflow, HiPBOT, HiPBI), the controller and episode runner.
+# cost-matrix evaluator, blenders (RMPflow, HiPBOT, HiPBI, NLopt black box), the controller and episode runner.
 find_package(Threads REQUIRED)
 hipbot_module(blending
   SOURCES
@@ -11,3 +11,8 @@ hipbot_module(blending
     thread_pool.cc
   PUBLIC_DEPS hipbot::experts hipbot::envs hipbot::solvers Threads::Threads
 )
+if(HIPBOT_HAVE_NLOPT)
+  target_sources(hipbot_blending PRIVATE blackbox_blender.cc)
+  target_link_libraries(hipbot_blending PRIVATE NLopt::nlopt)
+  target_compile_definitions(hipbot_blending PRIVATE HIPBOT_HAVE_NLOPT)
+endif()

@@ -1,5 +1,9 @@
 #include "blending/blenders.h"
 
+#ifdef HIPBOT_HAVE_NLOPT
+#include "blending/blackbox_blender.h"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -35,6 +39,7 @@ OtBlender::OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions opt
     : evaluator_(evaluator), options_(std::move(options)) {}
 
 Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
+  const solvers::SolveClock clock(options_.time_limit_s);
   last_costs_ = evaluator_.cost_matrix(state, current);
   Eigen::MatrixXd C = last_costs_;
   switch (options_.normalisation) {
@@ -54,16 +59,27 @@ Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixX
   if (warm_ && warm_->f.size() == problem_.C.rows() && warm_->g.size() == problem_.C.cols()) {
     problem_.warm_start = warm_;
   }
+  // The solver gets what the rollouts left of the plan's budget.
+  solvers::SolverOptions solver_options;
+  if (std::isfinite(options_.time_limit_s)) {
+    solver_options.time_limit_s = options_.time_limit_s - clock.elapsed_s();
+    if (solver_options.time_limit_s <= 0.0) {
+      report_ = {PlanOutcome::kFellBack, "time_limit: the rollouts used the whole planning budget"};
+      return current;
+    }
+  }
   const solvers::OtResult result =
-      solvers::SolverRegistry::instance().solve(options_.solver, problem_);
-  const bool usable = result.plan.size() > 0 && (result.status == solvers::Status::kConverged ||
-                                                  result.status == solvers::Status::kIterationLimit ||
-                                                  result.status == solvers::Status::kTimeLimit);
+      solvers::SolverRegistry::instance().solve(options_.solver, problem_, solver_options);
+  using solvers::Status;
+  const bool usable = result.plan.size() > 0 &&
+                      (result.status == Status::kConverged || result.status == Status::kIterationLimit ||
+                       result.status == Status::kTimeLimit || result.status == Status::kStalled);
+  const std::string said = std::string(to_string(result.status)) + ": " + result.message;
   if (!usable) {
-    status_ = std::string(to_string(result.status)) + ": " + result.message;
+    report_ = {PlanOutcome::kFellBack, said};
     return current;
   }
-  status_ = result.converged() ? "ok" : std::string(to_string(result.status));
+  report_ = result.converged() ? PlanReport{} : PlanReport{PlanOutcome::kLimited, said};
   warm_ = result.potentials;
   return result.plan;
 }
@@ -101,13 +117,33 @@ Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::Matrix
   } else {  // towards 1 in log space
     mean_ = ((1.0 - options_.warm_start_mix) * mean_.array().log()).exp().matrix();
   }
+  const solvers::SolveClock clock(options_.time_limit_s);
   const solvers::CrossEntropyOutcome outcome = search_.minimise(
-      mean_, [&](const Eigen::MatrixXd& beta) { return evaluator_.blended_cost(state, beta); });
+      mean_, [&](const Eigen::MatrixXd& beta) { return evaluator_.blended_cost(state, beta); },
+      &clock);
+  if (outcome.iterations == 0) {
+    report_ = {PlanOutcome::kFellBack, "time_limit: no CEM round fitted in the planning budget"};
+    return current;
+  }
   mean_ = outcome.mean.col(0);
   last_cost_ = outcome.mean_value;
-  status_ = "ok";
-  (void)current;
+  report_ = outcome.out_of_time
+                ? PlanReport{PlanOutcome::kLimited,
+                             "time_limit: " + std::to_string(outcome.iterations) + " of " +
+                                 std::to_string(options_.iterations) + " CEM rounds"}
+                : PlanReport{};
   return mean_;
+}
+
+std::string validate(const BlenderOptions& options) {
+  if (options.blackbox_algorithm != "bobyqa" && options.blackbox_algorithm != "cobyla") {
+    return "blackbox.algorithm: unknown '" + options.blackbox_algorithm + "' (bobyqa or cobyla)";
+  }
+  if (options.blackbox_evaluations < 1) return "blackbox.evaluations: must be at least 1";
+  if (!(options.blackbox_lower_log < 0.0)) return "blackbox.lower_log_beta: must be < 0";
+  if (!(options.blackbox_initial_step > 0.0)) return "blackbox.initial_step: must be > 0";
+  if (!(options.time_limit_s > 0.0)) return "planner_time_limit_ms: must be > 0";
+  return {};
 }
 
 namespace {
@@ -126,6 +162,11 @@ std::map<std::string, BlenderFactory>& registry() {
       {"hipbi", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
          return std::unique_ptr<Blender>(new CemBlender(e, o));
        }},
+#ifdef HIPBOT_HAVE_NLOPT
+      {"nlopt_blackbox", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
+         return std::unique_ptr<Blender>(new BlackboxBlender(e, o));
+       }},
+#endif
   };
   return factories;
 }

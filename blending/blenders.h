@@ -4,10 +4,15 @@
 //   hipbot   OtBlender: beta = the UOT plan of the rollout cost matrix, any registered solver.
 //   hipbi    CemBlender: cross-entropy search over beta scored by blended_cost (HiPBI-style),
 //            with the sampler of solvers/cross_entropy.h that cem_uot also uses.
+//   nlopt_blackbox  BlackboxBlender (blackbox_blender.h, built with NLopt): log beta optimised
+//            directly on blended_cost by BOBYQA or COBYLA within an evaluation budget.
+// Every blender honours BlenderOptions::time_limit_s per plan: it then returns its best beta so
+// far and reports PlanOutcome::kLimited.
 // Blenders are registered by name; experiments pick them by name.
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -49,7 +54,23 @@ struct BlenderOptions {
   // (all temperatures equal). Without it a Dirichlet mean that reached a vertex (one expert) can
   // never leave it: its other concentrations vanish.
   double warm_start_mix = 0.1;
+  // nlopt_blackbox: beta = exp(z), z in [blackbox_lower_log, 0]^n (blended_cost does not change
+  // when beta is scaled, so the upper bound loses nothing).
+  std::string blackbox_algorithm = "bobyqa";  // bobyqa | cobyla
+  int blackbox_evaluations = 90;              // blended_cost calls per plan (hipbi: 30 x 3)
+  double blackbox_lower_log = -7.0;
+  double blackbox_initial_step = 1.0;         // NLopt's initial step in z
   std::uint64_t seed = 0;
+  // Wall-time budget of one plan in seconds (all blenders); inf = none.
+  double time_limit_s = std::numeric_limits<double>::infinity();
+};
+
+// How the last plan went: used as planned, used although cut short (an iteration or time
+// limit), or not used (the blender fell back to the beta in force).
+enum class PlanOutcome { kOk, kLimited, kFellBack };
+struct PlanReport {
+  PlanOutcome outcome = PlanOutcome::kOk;
+  std::string message = "ok";
 };
 
 class Blender {
@@ -58,24 +79,23 @@ class Blender {
   // Temperatures for `state`; `current` is the beta in force (warm starts). Not thread-safe:
   // a blender keeps its own warm-start state.
   virtual Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) = 0;
-  // Status of the last plan ("ok", or why it fell back to `current`).
-  virtual const std::string& last_status() const = 0;
+  virtual const PlanReport& last_report() const = 0;
 };
 
 class FixedBlender final : public Blender {
  public:
   Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
-  const std::string& last_status() const override { return status_; }
+  const PlanReport& last_report() const override { return report_; }
 
  private:
-  std::string status_ = "ok";
+  PlanReport report_;
 };
 
 class OtBlender final : public Blender {
  public:
   OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
   Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
-  const std::string& last_status() const override { return status_; }
+  const PlanReport& last_report() const override { return report_; }
   const Eigen::MatrixXd& last_cost_matrix() const { return last_costs_; }
 
  private:
@@ -84,14 +104,14 @@ class OtBlender final : public Blender {
   solvers::OtProblem problem_;
   std::optional<solvers::Potentials> warm_;
   Eigen::MatrixXd last_costs_;
-  std::string status_ = "ok";
+  PlanReport report_;
 };
 
 class CemBlender final : public Blender {
  public:
   CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
   Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
-  const std::string& last_status() const override { return status_; }
+  const PlanReport& last_report() const override { return report_; }
   // blended_cost of the returned beta, as scored in the last plan.
   double last_cost() const { return last_cost_; }
 
@@ -101,12 +121,16 @@ class CemBlender final : public Blender {
   solvers::CrossEntropySearch search_;  // keeps its random stream across plans
   Eigen::VectorXd mean_;  // warm start: the last plan's mean (Dirichlet: on the simplex)
   double last_cost_ = 0.0;
-  std::string status_ = "ok";
+  PlanReport report_;
 };
+
 
 using BlenderFactory = std::function<std::unique_ptr<Blender>(const PlanarRolloutEvaluator&,
                                                               const BlenderOptions&)>;
-// Built-ins: rmpflow, hipbot, hipbi. Throws std::invalid_argument for an unknown name, listing
+// Checks the options a blender reads; empty when valid, else "<section>.<field>: reason".
+std::string validate(const BlenderOptions& options);
+
+// Built-ins: rmpflow, hipbot, hipbi, nlopt_blackbox. Throws std::invalid_argument for an unknown name, listing
 // the known ones.
 std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRolloutEvaluator& evaluator,
                                       const BlenderOptions& options);

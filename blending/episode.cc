@@ -37,6 +37,11 @@ double LatencyModel::latency_s(double measured_s) const {
 
 namespace {
 
+void count_outcome(const PlanReport& report, EpisodeMetrics& m) {
+  if (report.outcome == PlanOutcome::kFellBack) ++m.plan_fallbacks;
+  if (report.outcome == PlanOutcome::kLimited) ++m.plans_limited;
+}
+
 using Clock = std::chrono::steady_clock;
 
 // What every mode records: the world, the trajectory, collision steps.
@@ -121,7 +126,7 @@ void run_real_time(envs::PlanarWorld& world, const PlanarExpertBank& bank, Blend
       published = std::move(planned);
       latencies.push_back(measured);
       ++m.plans;
-      if (blender.last_status() != "ok") ++m.plan_fallbacks;
+      count_outcome(blender.last_report(), m);
     }
   });
   const auto period = std::chrono::duration_cast<Clock::duration>(
@@ -181,7 +186,7 @@ EpisodeResult run_episode(envs::PlanarWorld world, const PlanarExpertBank& bank,
       const double measured = std::chrono::duration<double>(Clock::now() - start).count();
       latencies.push_back(measured);
       ++m.plans;
-      if (blender.last_status() != "ok") ++m.plan_fallbacks;
+      count_outcome(blender.last_report(), m);
       const int delay = options.mode == ExecutionMode::kSync
                             ? 0
                             : static_cast<int>(std::ceil(options.latency.latency_s(measured) / dt - 1e-12));

@@ -55,7 +55,8 @@ struct EpisodeMetrics {
   double d2g = 0.0;       // final distance to the goal, px
   int steps = 0;          // steps used; max_steps when the goal was not reached
   int plans = 0;
-  int plan_fallbacks = 0;  // plans whose solver failed; the previous beta stayed in force
+  int plan_fallbacks = 0;  // plans that failed; the previous beta stayed in force
+  int plans_limited = 0;   // plans used although cut short (iteration, time limit, stall)
   int resolve_clamps = 0;  // singular values of the blended metric cut off by the pseudo-inverse
   double latency_mean_ms = 0.0;
   double latency_p95_ms = 0.0;

@@ -115,13 +115,14 @@ int main(int argc, char** argv) {
   bool run_json = false;
   std::string mode(hipbot::blending::to_string(run_spec.episode.mode));
   double latency_ms = -1.0;
+  double planner_limit_ms = -1.0;
   auto* run = app.add_subcommand("run", "One episode in a planar world");
   run->add_option("--env", run_spec.env, "box or maze")->check(CLI::IsMember({"box", "maze"}));
   run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
   run->add_option("--obstacles", run_spec.maze.obstacles, "maze: number of obstacles")->check(CLI::Range(0, 200));
   run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);
   run->add_option("--obstacle-accel", run_spec.obstacle_accel, "px/s^2 Brownian acceleration (maze)")->check(CLI::NonNegativeNumber);
-  run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi");
+  run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi, nlopt_blackbox");
   run->add_option("--solver", run_spec.solver, "OT solver of hipbot");
   run->add_option("--horizon", run_spec.cost.horizon, "rollout steps")->check(CLI::Range(1, 1000));
   run->add_option("--seed", run_spec.seed, "world and sampler seed");
@@ -135,6 +136,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
       ->check(CLI::NonNegativeNumber);
+  run->add_option("--planner-time-limit-ms", planner_limit_ms,
+                  "wall-time budget of each plan (every blender; default: none)")
+      ->check(CLI::PositiveNumber);
   run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));
   run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
   run->add_flag("--json", run_json, "metrics as one JSON line");
@@ -169,6 +173,7 @@ int main(int argc, char** argv) {
 
   if (*run) {
     run_spec.episode.mode = *hipbot::blending::execution_mode_from_string(mode);
+    if (planner_limit_ms > 0.0) run_spec.blender.time_limit_s = planner_limit_ms * 1e-3;
     if (latency_ms >= 0.0) {
       run_spec.episode.latency.kind = hipbot::blending::LatencyModel::Kind::kFixed;
       run_spec.episode.latency.fixed_s = latency_ms * 1e-3;

@@ -57,7 +57,10 @@ std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetri
                    {"planning_hz", m.planning_hz},
                    {"latency_mean_ms", m.latency_mean_ms},
                    {"latency_p95_ms", m.latency_p95_ms},
-                   {"resolve_clamps", m.resolve_clamps}};
+                   {"resolve_clamps", m.resolve_clamps},
+                   {"plans", m.plans},
+                   {"plans_limited", m.plans_limited},
+                   {"plan_fallbacks", m.plan_fallbacks}};
   return j.dump();
 }
 
@@ -72,7 +75,8 @@ void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m,
       << "  planning: " << m.plans << " plans, " << m.planning_hz << " Hz, latency mean "
       << m.latency_mean_ms << " ms, p95 " << m.latency_p95_ms << " ms\n"
       << "  pseudo-inverse: " << m.resolve_clamps << " clamped singular values, "
-      << m.plan_fallbacks << " plans fell back to the previous beta\n";
+      << m.plans_limited << " plans cut short (iteration/time limit), " << m.plan_fallbacks
+      << " plans fell back to the previous beta\n";
 }
 
 void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path) {

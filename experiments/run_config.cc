@@ -220,6 +220,17 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
   hipbi.finish();
   if (s.blender.elites > s.blender.population) throw ConfigError("hipbi.elites: must be <= hipbi.population");
 
+  Section blackbox = top.child("blackbox");
+  blackbox.text("algorithm", s.blender.blackbox_algorithm, {"bobyqa", "cobyla"});
+  blackbox.integer("evaluations", s.blender.blackbox_evaluations, 1, 1000000);
+  blackbox.number("lower_log_beta", s.blender.blackbox_lower_log, -1e3, -1e-12);
+  blackbox.positive("initial_step", s.blender.blackbox_initial_step);
+  blackbox.finish();
+
+  double planner_ms = s.blender.time_limit_s * 1e3;
+  top.positive("planner_time_limit_ms", planner_ms);
+  s.blender.time_limit_s = planner_ms * 1e-3;
+
   Section episode = top.child("episode");
   std::string mode(blending::to_string(s.episode.mode));
   episode.text("mode", mode, {"sync", "async-sim", "async-real"});

@@ -5,9 +5,10 @@ env: box                 # box | maze
 dynamic: false           # moving obstacles
 obstacle_speed: 10.0     # px/s when dynamic (the paper's "10-pixel velocity level")
 obstacle_accel: 0.0      # px/s^2 Brownian acceleration of obstacles when dynamic
-method: hipbot           # a registered blender: rmpflow | hipbot | hipbi
+method: hipbot           # a registered blender: rmpflow | hipbot | hipbi | nlopt_blackbox
 solver: sinkhorn_unbalanced  # the OT solver of hipbot (hipbot solvers lists them)
 seed: 7                  # world, noise and sampler seed
+planner_time_limit_ms: .inf  # wall-time budget of each plan, every blender (then: best so far)
 
 world:
   width: 500.0
@@ -77,6 +78,12 @@ hipbi:                   # the CEM blender
   initial_spread: 0.05   # Dirichlet: 1 / concentration; lognormal: std of log beta
   spread_floor: 0.02
   warm_start_mix: 0.1    # each plan starts from the last mean moved this far towards uniform
+
+blackbox:                # the NLopt black-box blender (method nlopt_blackbox)
+  algorithm: bobyqa      # bobyqa | cobyla
+  evaluations: 90        # blended_cost calls per plan (hipbi's 30 x 3)
+  lower_log_beta: -7.0   # log beta in [lower_log_beta, 0]
+  initial_step: 1.0      # NLopt's first step in log beta
 
 episode:
   mode: sync             # sync | async-sim | async-real

@@ -153,6 +153,56 @@ TEST(ClosedLoop, CollisionExpertSeesAnObstacleClosingIn) {
   EXPECT_LT((closing - approaching).norm(), 1e-9 * approaching.norm());
 }
 
+// The black-box blender only accepts what it evaluated: its beta scores no worse than the beta
+// it started from (the one in force), and the same state gives the same beta.
+TEST(ClosedLoop, BlackboxBlenderImprovesOnItsStart) {
+  BoxSetup s(envs::make_box_world({}, 7), 25);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  for (const char* algorithm : {"bobyqa", "cobyla"}) {
+    SCOPED_TRACE(algorithm);
+    BlenderOptions options;
+    options.blackbox_algorithm = algorithm;
+    auto blender = make_blender("nlopt_blackbox", s.evaluator, options);
+    const Eigen::MatrixXd start = Eigen::MatrixXd::Ones(n, 1);
+    const Eigen::MatrixXd beta = blender->plan(state, start);
+    EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kOk) << blender->last_report().message;
+    EXPECT_LE(s.evaluator.blended_cost(state, beta), s.evaluator.blended_cost(state, start));
+    EXPECT_TRUE((beta.array() > 0.0).all() && (beta.array() <= 1.0).all());
+    EXPECT_EQ(blender->plan(state, start), beta);
+  }
+  BlenderOptions bad;
+  bad.blackbox_algorithm = "simplex";
+  EXPECT_THROW(make_blender("nlopt_blackbox", s.evaluator, bad), std::invalid_argument);
+}
+
+// A planning budget far below one rollout: every planning blender says its plan was cut short
+// or not made, and an episode counts it.
+TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
+  BoxSetup s(envs::make_box_world({}, 7), 25);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  for (const char* method : {"hipbot", "hipbi", "nlopt_blackbox"}) {
+    SCOPED_TRACE(method);
+    BlenderOptions options;
+    options.time_limit_s = 1e-7;
+    auto blender = make_blender(method, s.evaluator, options);
+    const Eigen::MatrixXd beta = blender->plan(state, Eigen::MatrixXd::Ones(n, 1));
+    EXPECT_NE(blender->last_report().outcome, PlanOutcome::kOk);
+    EXPECT_NE(blender->last_report().message.find("time_limit"), std::string::npos)
+        << blender->last_report().message;
+    EXPECT_EQ(beta.rows(), n);
+    EXPECT_TRUE(beta.allFinite());
+  }
+  BlenderOptions hurried;
+  hurried.time_limit_s = 1e-7;
+  auto blender = make_blender("hipbi", s.evaluator, hurried);
+  EpisodeOptions episode;
+  s.world = envs::make_box_world({}, 7);
+  const EpisodeMetrics m = run_episode(s.world, s.bank, *blender, episode).metrics;
+  EXPECT_EQ(m.plans_limited + m.plan_fallbacks, m.plans);
+}
+
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
   BoxSetup s(envs::make_box_world({}, 1), 10);
   try {

@@ -27,7 +27,10 @@ std::string describe(const PlanarRunSpec& s) {
     << s.blender.reg_m << s.blender.expert_prior << s.blender.agent_prior
     << static_cast<int>(s.blender.normalisation) << static_cast<int>(s.blender.distribution)
     << s.blender.population << s.blender.elites << s.blender.iterations << s.blender.initial_spread
-    << s.blender.spread_floor << s.blender.warm_start_mix << static_cast<int>(s.episode.mode) << s.episode.replan_every
+    << s.blender.spread_floor << s.blender.warm_start_mix << s.blender.blackbox_algorithm
+    << s.blender.blackbox_evaluations << s.blender.blackbox_lower_log
+    << s.blender.blackbox_initial_step << s.blender.time_limit_s
+    << static_cast<int>(s.episode.mode) << s.episode.replan_every
     << s.episode.real_time_factor << static_cast<int>(s.episode.latency.kind)
     << s.episode.latency.factor << s.episode.latency.fixed_s;
   return o.str();
@@ -65,6 +68,9 @@ TEST(RunConfig, BadFilesNameTheKeyAndChangeNothing) {
       {"dynamic: maybe", "dynamic"},
       {"cost: {policy: greedy}", "cost.policy"},
       {"hipbi: {population: 4, elites: 6}", "hipbi.elites"},
+      {"blackbox: {algorithm: nelder_mead}", "blackbox.algorithm"},
+      {"blackbox: {evaluations: 0}", "blackbox.evaluations"},
+      {"planner_time_limit_ms: 0", "planner_time_limit_ms"},
       {"maze: {min_radius: 30, max_radius: 20}", "maze.max_radius"},
       {"episode: {latency: {model: sometimes}}", "episode.latency.model"},
       {"world: {dt: [1, 2", "config"},                  // malformed YAML
