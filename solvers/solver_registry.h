@@ -50,7 +50,9 @@ class SolverRegistry {
   std::vector<std::unique_ptr<Solver>> owned_;
 };
 
-// Registers sinkhorn_unbalanced, sinkhorn_balanced, exact_lp and ipopt_uot.
+// Registers the built-in backends (those whose Debian package was found at build time, the
+// others as unavailable): sinkhorn_unbalanced, sinkhorn_balanced, exact_lp, ipopt_uot,
+// nlopt_dual, ceres_dual, newton_cholmod, cem_uot.
 void register_builtin_solvers(SolverRegistry& registry);
 
 }  // namespace hipbot::solvers

@@ -44,9 +44,14 @@ add_test(NAME cli_invalid_input_exits_2
 # find_package(hipbot) from outside, against an installed copy. Not in the sanitizer build: the
 # consumer would need the sanitizer runtime too, and the plain build covers installation.
 if(NOT HIPBOT_SANITIZE)
+  set(_consume ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh)
   add_test(NAME install_and_find_package
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.sh ${PROJECT_BINARY_DIR})
+           COMMAND bash ${_consume} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer consumer)
   set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")
+  # The README's "Adding a solver": a solver written outside hipbot, built against the install.
+  add_test(NAME example_custom_solver
+           COMMAND bash ${_consume} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/custom_solver custom_solver)
+  set_tests_properties(example_custom_solver PROPERTIES PASS_REGULAR_EXPRESSION " 0 failures")
 endif()
 
 # Its own binary: it interposes malloc to count allocations, which AddressSanitizer owns.

@@ -5,7 +5,7 @@
 
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
-#include "tests/solvers/fixtures.h"
+#include "solvers/testing/fixtures.h"
 
 namespace hipbot::solvers {
 namespace {

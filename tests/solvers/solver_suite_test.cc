@@ -7,7 +7,7 @@
 
 #include "solvers/objective.h"
 #include "solvers/solver_registry.h"
-#include "tests/solvers/fixtures.h"
+#include "solvers/testing/fixtures.h"
 
 namespace hipbot::solvers {
 namespace {

@@ -1,5 +1,7 @@
 #pragma once
-// Shared test problems with closed-form or hand-derived answers, run against every solver.
+// Shared test problems with closed-form or hand-derived answers, run against every solver: the
+// in-tree parametrised suite (tests/solvers/solver_suite_test.cc) and solvers added from outside
+// (examples/custom_solver) use the same ones. Installed with the headers.
 
 #include <Eigen/Core>
 #include <cmath>

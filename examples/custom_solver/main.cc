@@ -1,0 +1,67 @@
+// Registers example_kernel_sinkhorn in hipbot's registry, checks it on the shared fixtures it
+// accepts (closed forms and the evaluator's conditions) and against sinkhorn_balanced, and solves
+// a problem by name like any built-in solver. Exit code 0 only if every check holds.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "kernel_sinkhorn.h"
+#include "solvers/objective.h"
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+#include "solvers/testing/fixtures.h"
+
+int main() {
+  using namespace hipbot::solvers;
+  SolverRegistry& registry = SolverRegistry::instance();
+  registry.add(std::make_unique<example::KernelSinkhorn>());
+
+  int failures = 0;
+  auto check = [&](bool ok, const std::string& what) {
+    if (!ok) {
+      std::cerr << "FAILED: " << what << '\n';
+      ++failures;
+    }
+  };
+  const Solver& mine = *registry.find("example_kernel_sinkhorn");
+  int checked = 0;
+  for (const testing::Fixture& fixture : testing::shared_fixtures()) {
+    std::string error;
+    if (!mine.capabilities().accepts(*fixture.problem.classify(&error))) continue;
+    ++checked;
+    const OtResult r = mine.solve(fixture.problem);
+    check(r.converged(), fixture.name + ": " + r.message);
+    if (!r.converged()) continue;
+    check(r.evaluation->marginal_residual <= 1e-8, fixture.name + ": marginals");
+    if (fixture.expected.size() > 0) {
+      const double difference = (r.plan - fixture.expected).cwiseAbs().maxCoeff();
+      check(difference <= fixture.plan_tolerance * r.plan.sum(), fixture.name + ": plan");
+    }
+  }
+  check(checked > 0, "no shared fixture was balanced entropic");
+
+  // Through the registry, by name, scored by the same evaluator as the built-in solvers.
+  const OtProblem problem = random_points_problem(30, 20, 0.05, kInf, 1);
+  const OtResult mine_result = registry.solve("example_kernel_sinkhorn", problem);
+  const OtResult builtin = registry.solve("sinkhorn_balanced", problem);
+  check(mine_result.converged() && builtin.converged(), "random 30x20: " + mine_result.message);
+  if (mine_result.converged() && builtin.converged()) {
+    check((mine_result.plan - builtin.plan).cwiseAbs().maxCoeff() <= 1e-8,
+          "random 30x20: plans agree with sinkhorn_balanced");
+    check(std::abs(mine_result.evaluation->objective - builtin.evaluation->objective) <= 1e-9,
+          "random 30x20: objectives agree");
+  }
+  // Honest failure where the kernel underflows: costs of 10 and more with reg 1e-2.
+  OtProblem hard = problem;
+  hard.C.array() += 10.0;
+  hard.reg = 1e-2;
+  const OtResult underflow = registry.solve("example_kernel_sinkhorn", hard);
+  check(underflow.status == Status::kNumericalFailure && underflow.plan.size() == 0,
+        "costs 10 / reg 1e-2: " + underflow.message);
+  check(registry.solve("sinkhorn_balanced", hard).converged(), "sinkhorn_balanced on costs 10");
+
+  std::cout << "example_kernel_sinkhorn: " << checked << " shared fixtures, " << failures
+            << " failures; random 30x20 " << mine_result.message << " in " << mine_result.time_s * 1e3
+            << " ms (sinkhorn_balanced " << builtin.time_s * 1e3 << " ms)\n";
+  return failures == 0 ? 0 : 1;
+}
