@@ -8,3 +8,12 @@ if(HIPBOT_BUILD_TESTS)
            COMMAND solvers_bench --benchmark_filter=Tiny|Sweeps/100/|Convergence/100$|ExactLp/100$
                    --benchmark_min_time=0.01)
 endif()
+
+# Which unbalanced solver wins where: time to residual 1e-9 over sizes and reg (BENCHMARKS.md).
+add_executable(uot_solver_table uot_solver_table.cc)
+target_link_libraries(uot_solver_table PRIVATE hipbot::solvers)
+hipbot_target_defaults(uot_solver_table)
+if(HIPBOT_BUILD_TESTS)
+  add_test(NAME uot_solver_table_smoke COMMAND uot_solver_table --sizes 8x1 --regs 0.1 --time-limit 5)
+  set_tests_properties(uot_solver_table_smoke PROPERTIES PASS_REGULAR_EXPRESSION "newton_cholmod")
+endif()

@@ -26,7 +26,7 @@ void report(benchmark::State& state, const OtResult& r) {
 
 // Policy-blending shapes (n experts x m agents), reg 0.05, to optimality residual 1e-9. Third
 // argument 1 = warm: the previous control step's potentials, on a cost matrix perturbed by 1%.
-void BM_TinyBlend(benchmark::State& state) {
+void BM_TinyBlend(benchmark::State& state, const char* name) {
   OtProblem p = hipbot::solvers::random_uniform_problem(state.range(0), state.range(1), 0.05, 1.0, 42);
   SolverOptions options;
   options.tol = 1e-9;
@@ -36,13 +36,19 @@ void BM_TinyBlend(benchmark::State& state) {
     p.warm_start = previous.potentials;
   }
   OtResult r;
+  const Solver& blend_solver = solver(name);
   for (auto _ : state) {
-    r = solver("sinkhorn_unbalanced").solve(p, options);
+    r = blend_solver.solve(p, options);
     benchmark::DoNotOptimize(r.plan.data());
   }
   report(state, r);
 }
-BENCHMARK(BM_TinyBlend)
+BENCHMARK_CAPTURE(BM_TinyBlend, sinkhorn, "sinkhorn_unbalanced")
+    ->ArgNames({"n", "m", "warm"})
+    ->Args({8, 1, 0})->Args({12, 2, 0})->Args({8, 1, 1})->Args({12, 2, 1})
+    ->Unit(benchmark::kMicrosecond);
+// The same problems by Newton on the dual (issue: 12x2 needs ~67 Sinkhorn sweeps).
+BENCHMARK_CAPTURE(BM_TinyBlend, newton, "newton_cholmod")
     ->ArgNames({"n", "m", "warm"})
     ->Args({8, 1, 0})->Args({12, 2, 0})->Args({8, 1, 1})->Args({12, 2, 1})
     ->Unit(benchmark::kMicrosecond);
