@@ -34,6 +34,7 @@ int list_solvers(bool as_json) {
       item["interruptible"] = caps.interruptible;
       item["warm_start"] = caps.uses_warm_start;
       item["approximate"] = caps.approximate;
+      item["may_stall_within"] = caps.may_stall_within;
       nlohmann::json options = nlohmann::json::array();
       for (const auto& spec : caps.options) {
         options.push_back({{"name", spec.name}, {"default", spec.default_value},
@@ -66,6 +67,11 @@ int list_solvers(bool as_json) {
               << (item["approximate"].get<bool>()
                       ? "\n  approximate: converged means the search settled, not optimality"
                       : "")
+              << (item["may_stall_within"].get<double>() > 1.0
+                      ? "\n  may end stalled with the residual within " +
+                            std::to_string(static_cast<int>(item["may_stall_within"].get<double>())) +
+                            "x tol (line searches out of precision)"
+                      : std::string())
               << '\n';
     for (const auto& o : item["options"]) {
       std::cout << "  option " << o["name"].get<std::string>() << " (default "

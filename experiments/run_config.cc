@@ -108,6 +108,8 @@ class Section {
   std::set<std::string> read_;
 };
 
+void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec);
+
 }  // namespace
 
 void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
@@ -118,6 +120,17 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
     throw ConfigError(std::string("config: malformed YAML: ") + error.what());
   }
   if (!root || root.IsNull()) return;  // an empty file changes nothing
+  try {
+    apply_run_config_node(root, spec);
+  } catch (const YAML::Exception& error) {
+    // A shape the readers do not check (a mapping used as a key, ...) is refused like the rest.
+    throw ConfigError(std::string("config: unexpected YAML shape: ") + error.what());
+  }
+}
+
+namespace {
+
+void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec) {
   PlanarRunSpec s = spec;  // all or nothing: spec is untouched when a key is refused
   Section top(root, "");
   top.text("env", s.env, {"box", "maze"});
@@ -255,6 +268,8 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
   top.finish();
   spec = s;
 }
+
+}  // namespace
 
 void apply_run_config_file(const std::string& path, PlanarRunSpec& spec) {
   std::ifstream in(path);

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -166,6 +167,17 @@ void check_names(const PlanarRunSpec& spec) {
   }
 }
 
+// More episodes than any sweep on one machine runs; a config beyond it is a typo, and expanding
+// it would exhaust memory before the first episode.
+constexpr long long kMaxEpisodes = 1'000'000;
+
+std::string scalar_key(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw ConfigError(where + ": keys must be plain names");
+  return key.as<std::string>();
+}
+
+Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_text);
+
 }  // namespace
 
 Experiment load_experiment(const std::string& yaml_text) {
@@ -175,10 +187,22 @@ Experiment load_experiment(const std::string& yaml_text) {
   } catch (const YAML::Exception& error) {
     throw ConfigError(std::string("experiment: malformed YAML: ") + error.what());
   }
+  // Every shape the reader does not expect is refused with a ConfigError; a yaml-cpp conversion
+  // error that slips past the checks below is reported the same way, never thrown as is.
+  try {
+    return expand_experiment(root, yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(std::string("experiment: unexpected YAML shape: ") + error.what());
+  }
+}
+
+namespace {
+
+Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_text) {
   if (!root.IsMap()) throw ConfigError("experiment: must be a mapping");
   const std::set<std::string> known{"name", "base", "variants", "grid", "seeds"};
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = scalar_key(entry.first, "experiment");
     if (known.count(key) == 0) {
       throw ConfigError(key + ": unknown key (known: base, grid, name, seeds, variants)");
     }
@@ -186,6 +210,7 @@ Experiment load_experiment(const std::string& yaml_text) {
   Experiment experiment;
   experiment.config_text = yaml_text;
   const YAML::Node& r = root;
+  if (r["name"] && !r["name"].IsScalar()) throw ConfigError("name: must be a string");
   experiment.name = r["name"] ? r["name"].as<std::string>() : "experiment";
   const json base = r["base"] ? to_json(r["base"]) : json::object();
   if (!base.is_object()) throw ConfigError("base: must be a mapping of run-config keys");
@@ -204,9 +229,14 @@ Experiment load_experiment(const std::string& yaml_text) {
   if (r["grid"]) {
     if (!r["grid"].IsMap()) throw ConfigError("grid: must map dotted run-config keys to lists");
     for (const auto& entry : r["grid"]) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = scalar_key(entry.first, "grid");
       if (!entry.second.IsSequence() || entry.second.size() == 0) {
         throw ConfigError("grid." + key + ": must be a non-empty list of values");
+      }
+      if (static_cast<long long>(points.size()) * static_cast<long long>(entry.second.size()) *
+              static_cast<long long>(variants.size()) > kMaxEpisodes) {
+        throw ConfigError("grid." + key + ": the experiment would have more than " +
+                          std::to_string(kMaxEpisodes) + " episodes");
       }
       std::vector<json> expanded;
       for (const json& point : points) {
@@ -224,7 +254,7 @@ Experiment load_experiment(const std::string& yaml_text) {
     const YAML::Node& seeds = r["seeds"];
     if (!seeds.IsMap()) throw ConfigError("seeds: must be {first: N, count: N}");
     for (const auto& entry : seeds) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = scalar_key(entry.first, "seeds");
       if (key != "first" && key != "count") throw ConfigError("seeds." + key + ": unknown key (known: count, first)");
     }
     if (seeds["first"] && !YAML::convert<long long>::decode(seeds["first"], first_seed)) {
@@ -234,6 +264,13 @@ Experiment load_experiment(const std::string& yaml_text) {
       throw ConfigError("seeds.count: must be an integer >= 1");
     }
     if (first_seed < 0) throw ConfigError("seeds.first: must be >= 0");
+    if (seed_count > kMaxEpisodes / static_cast<long long>(variants.size() * points.size())) {
+      throw ConfigError("seeds.count: the experiment would have more than " +
+                        std::to_string(kMaxEpisodes) + " episodes");
+    }
+    if (first_seed > std::numeric_limits<long long>::max() - seed_count) {
+      throw ConfigError("seeds.first: first + count overflows");
+    }
   }
   for (size_t v = 0; v < variants.size(); ++v) {
     for (const json& point : points) {
@@ -258,6 +295,8 @@ Experiment load_experiment(const std::string& yaml_text) {
   }
   return experiment;
 }
+
+}  // namespace
 
 Experiment load_experiment_file(const std::string& path) {
   return load_experiment(read_text(path, "config"));

@@ -28,7 +28,7 @@ struct CeresSettings {
             {"function_tolerance", "1e-16", "Ceres' relative objective-change tolerance"},
             {"gradient_tolerance", "1e-16", "Ceres' gradient max-norm tolerance"},
             {"parameter_tolerance", "1e-16", "Ceres' relative step tolerance"},
-            {"restarts", "50", "recentred restarts after Ceres stalls, while each lowers the residual by 10%"}};
+            {"restarts", "50", "recentred restarts after Ceres stalls, while the residual keeps falling"}};
   }
   static CeresSettings read(BackendOptionReader& reader) {
     CeresSettings s;
@@ -109,6 +109,7 @@ CeresDualSolver::CeresDualSolver()
         caps.summary = "Ceres GradientProblemSolver (L-BFGS) on the entropic dual (entropic_dual.h)";
         caps.problem_classes = {ProblemClass::kUnbalancedEntropic, ProblemClass::kBalancedEntropic};
         caps.uses_warm_start = true;
+        caps.may_stall_within = 10.0;
         caps.options = CeresSettings::specs();
         return caps;
       }()) {}
@@ -151,9 +152,9 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
   std::vector<double> gradient(x.size());
   ceres::GradientProblemSolver::Summary summary;
   result.iterations = 0;
-  double round_start_residual = kInf;
+  RestartPolicy restart(settings.restarts);
   bool out_of_time = false;
-  for (int round = 0;; ++round) {
+  for (;;) {
     ceres_options.max_num_iterations = std::max(options.max_iter - result.iterations, 1);
     if (std::isfinite(options.time_limit_s)) {
       ceres_options.max_solver_time_in_seconds =
@@ -183,10 +184,7 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     if (!dual.recentre(x.data()) || progress.stopping_test_holds(x.data(), result.iterations)) {
       break;
     }
-    if (round >= settings.restarts || !(progress.last_residual() < 0.9 * round_start_residual)) {
-      break;
-    }
-    round_start_residual = progress.last_residual();
+    if (!restart.restart_after(progress.last_residual())) break;
   }
 
   double value = 0.0;

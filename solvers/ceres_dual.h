@@ -9,8 +9,8 @@
 // max_iter bounds Ceres' iterations over all rounds; time_limit_s is its
 // max_solver_time_in_seconds. A stall (CONVERGENCE on a Ceres tolerance, or FAILURE of the line
 // search, or J changing by less than its rounding level for 3 iterations) recentres the
-// objective at Ceres' point (entropic_dual.h) and restarts, up to `restarts` times while each
-// round lowers the residual by 10%.
+// objective at Ceres' point (entropic_dual.h) and restarts, as RestartPolicy allows (up to
+// `restarts` times, while the residual keeps falling).
 // Termination: USER_SUCCESS -> converged; a stall that remains -> stalled (numerical_failure
 // if the point is not finite); NO_CONVERGENCE -> iteration_limit or time_limit. The message
 // carries Ceres' own.

@@ -107,6 +107,27 @@ class EntropicDual {
   Eigen::MatrixXd reference_plan_;
 };
 
+// When an L-BFGS backend that stalled restarts from its recentred point: at most `restarts`
+// times, and while the best residual keeps falling (by 10 % within any 3 rounds in a row).
+class RestartPolicy {
+ public:
+  explicit RestartPolicy(int restarts) : restarts_left_(restarts) {}
+  bool restart_after(double residual) {
+    if (residual < 0.9 * best_) {
+      best_ = residual;
+      rounds_without_progress_ = 0;
+    } else {
+      ++rounds_without_progress_;
+    }
+    return restarts_left_-- > 0 && rounds_without_progress_ < 3;
+  }
+
+ private:
+  int restarts_left_;
+  double best_ = kInf;
+  int rounds_without_progress_ = 0;
+};
+
 // What the dual backends share around their optimiser: the stopping test at each iterate, the
 // trace, and the hand-over of the final point to the result.
 class DualProgress {

@@ -24,7 +24,7 @@ struct NloptSettings {
     return {{"memory", "10", "number of L-BFGS correction pairs kept"},
             {"ftol_rel", "0", "NLopt's relative objective tolerance (0 = off; tol decides)"},
             {"xtol_rel", "0", "NLopt's relative step tolerance (0 = off; tol decides)"},
-            {"restarts", "50", "recentred restarts after NLopt stalls, while each lowers the residual by 10%"}};
+            {"restarts", "50", "recentred restarts after NLopt stalls, while the residual keeps falling"}};
   }
   static NloptSettings read(BackendOptionReader& reader) {
     NloptSettings s;
@@ -82,6 +82,7 @@ NloptDualSolver::NloptDualSolver()
         caps.summary = "NLopt L-BFGS on the smooth entropic dual (entropic_dual.h)";
         caps.problem_classes = {ProblemClass::kUnbalancedEntropic, ProblemClass::kBalancedEntropic};
         caps.uses_warm_start = true;
+        caps.may_stall_within = 10.0;
         caps.options = NloptSettings::specs();
         return caps;
       }()) {}
@@ -120,9 +121,9 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
   // Rounds: NLopt runs until our stop, a limit, or a stall; after a stall the objective is
   // recentred at NLopt's point (entropic_dual.h) and NLopt restarts from it, while that helps.
   nlopt_result code = NLOPT_FAILURE;
-  double round_start_residual = kInf;
+  RestartPolicy restart(settings.restarts);
   std::vector<double> gradient(dimension);
-  for (int round = 0;; ++round) {
+  for (;;) {
     double start_value = 0.0;
     dual.evaluate(x.data(), &start_value, gradient.data());
     const double largest = Eigen::Map<const Eigen::VectorXd>(gradient.data(), dimension)
@@ -143,10 +144,7 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     if (!dual.recentre(x.data()) || progress.stopping_test_holds(x.data(), callback.evaluations)) {
       break;
     }
-    if (round >= settings.restarts || !(progress.last_residual() < 0.9 * round_start_residual)) {
-      break;
-    }
-    round_start_residual = progress.last_residual();
+    if (!restart.restart_after(progress.last_residual())) break;
   }
   result.iterations = callback.evaluations;
   result.message = std::string("NLopt ") + nlopt_result_to_string(code) + ", residual " +

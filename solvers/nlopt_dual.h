@@ -7,8 +7,9 @@
 // NLopt's own tolerances are off by default (ftol_rel = xtol_rel = 0) because they stop far
 // short of tol = 1e-9; NLopt then ends by itself only when its line search can make no more
 // progress (ROUNDOFF_LIMITED). Then the objective is recentred at NLopt's point
-// (entropic_dual.h) and NLopt restarts, up to `restarts` times while each round lowers the
-// residual by 10%; a stall that remains is reported as `stalled` with the residual reached.
+// (entropic_dual.h) and NLopt restarts, as RestartPolicy allows (up to `restarts` times, while
+// the residual keeps falling); a stall that remains is reported as `stalled` with the residual
+// reached.
 // NLopt's LD_LBFGS also stops when its largest partial derivative falls below a fixed 1e-8
 // (tolg in NLopt's luksan/plis.c, not settable), so each round scales J by 1 / max|gradient| at
 // the round's start: the fixed test then means "the gradient fell by 1e8".

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <string>
 #include <utility>
 
 #include "solvers/number_text.h"
@@ -139,13 +141,27 @@ OtResult Solver::solve(const OtProblem& problem, const SolverOptions& options) c
   }
 
   const bool full_support = (problem.a.array() > 0.0).all() && (problem.b.array() > 0.0).all();
-  if (full_support) {
-    do_solve(problem, options, clock, result);
-  } else {
-    const IndexList rows = support_of(problem.a);
-    const IndexList cols = support_of(problem.b);
-    do_solve(restrict_to_support(problem, rows, cols), options, clock, result);
-    expand_from_support(rows, cols, problem.rows(), problem.cols(), result);
+  // A backend that throws (out of memory, a third-party library's exception) is a failed solve,
+  // never an exception out of solve(): a sweep must not lose its other episodes to one.
+  try {
+    if (full_support) {
+      do_solve(problem, options, clock, result);
+    } else {
+      const IndexList rows = support_of(problem.a);
+      const IndexList cols = support_of(problem.b);
+      do_solve(restrict_to_support(problem, rows, cols), options, clock, result);
+      expand_from_support(rows, cols, problem.rows(), problem.cols(), result);
+    }
+  } catch (const std::exception& thrown) {
+    result = OtResult{};
+    result.solver = name_;
+    result.status = Status::kNumericalFailure;
+    result.message = std::string("the backend threw: ") + thrown.what();
+  } catch (...) {
+    result = OtResult{};
+    result.solver = name_;
+    result.status = Status::kNumericalFailure;
+    result.message = "the backend threw an exception that is not a std::exception";
   }
   result.time_s = clock.elapsed_s();
   check_plan(problem, result);

@@ -27,6 +27,9 @@ struct Capabilities {
   // True for sampling-based searches (cem_uot): "converged" then means the search settled, not
   // that a first-order optimality test held; compare their objective with an exact solver's.
   bool approximate = false;
+  // L-BFGS backends whose line searches can run out of precision just short of tol: they may end
+  // `stalled` with the residual within this factor of tol (1 = they converge or say otherwise).
+  double may_stall_within = 1.0;
   std::vector<OptionSpec> options;
 
   bool accepts(ProblemClass problem_class) const;
@@ -55,8 +58,9 @@ class Solver {
   const std::string& name() const { return name_; }
   const Capabilities& capabilities() const { return capabilities_; }
 
-  // Thread-safe: backends keep no state between calls. Never throws on bad input: it returns
-  // status kInvalidInput with a "field: reason" message.
+  // Thread-safe: backends keep no state between calls. Never throws: bad input returns status
+  // kInvalidInput with a "field: reason" message, and a backend that throws returns
+  // kNumericalFailure with "the backend threw: <what>".
   OtResult solve(const OtProblem& problem, const SolverOptions& options = {}) const;
 
  protected:

@@ -78,3 +78,5 @@ foreach(config quick table1_static table2_dynamic stress_methods stress_hipbot h
            COMMAND ${HIPBOT_CLI} experiment ${PROJECT_SOURCE_DIR}/experiments/configs/${config}.yaml
                    --out ${CMAKE_CURRENT_BINARY_DIR}/validate_${config} --validate-only)
 endforeach()
+
+add_subdirectory(fuzz)

@@ -21,10 +21,16 @@ TEST(SolverComparison, DefaultCasesConvergeAndAgree) {
     ASSERT_NE(solver, nullptr);
     if (solver->capabilities().approximate) {
       EXPECT_TRUE(row.result.evaluation.has_value()) << row.result.message;
-      if (row.case_name.rfind("blend 8x1", 0) == 0) EXPECT_LE(row.objective_gap, 1e-3);
+      if (row.case_name.rfind("blend 8x1", 0) == 0) {
+        EXPECT_LE(row.objective_gap, 1e-3);
+      }
       continue;
     }
-    EXPECT_TRUE(row.result.converged()) << row.result.message;
+    const bool stalled_near_tol =
+        row.result.status == solvers::Status::kStalled &&
+        row.result.evaluation->optimality_residual.value_or(solvers::kInf) <=
+            solver->capabilities().may_stall_within * solvers::SolverOptions{}.tol;
+    EXPECT_TRUE(row.result.converged() || stalled_near_tol) << row.result.message;
     if (!std::isnan(row.plan_difference)) {
       EXPECT_LT(row.plan_difference, 1e-5);
       EXPECT_LT(row.objective_gap, 1e-7);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <new>
 
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
@@ -11,7 +12,8 @@ namespace {
 
 TEST(Registry, ListsTheBuiltInBackends) {
   const auto names = SolverRegistry::instance().names();
-  for (const char* name : {"sinkhorn_unbalanced", "sinkhorn_balanced", "exact_lp", "ipopt_uot"}) {
+  for (const char* name : {"sinkhorn_unbalanced", "sinkhorn_balanced", "exact_lp", "ipopt_uot",
+                           "nlopt_dual", "ceres_dual", "newton_cholmod", "cem_uot"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
   }
 }
@@ -55,6 +57,40 @@ TEST(Registry, RunTimeRegistrationAndTheSharedEvaluator) {
   EXPECT_LT((mine.plan - reference.plan).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_LE(*mine.evaluation->optimality_residual, 1e-9);  // scored by the shared evaluator
   EXPECT_NEAR(mine.evaluation->objective, reference.evaluation->objective, 1e-12);
+}
+
+// Backends that throw: solve() turns it into a numerical failure without a plan.
+class Throwing final : public Solver {
+ public:
+  explicit Throwing(bool standard) : Solver(standard ? "throws_std" : "throws_other", [] {
+    Capabilities caps;
+    caps.problem_classes = {ProblemClass::kUnbalancedEntropic};
+    return caps;
+  }()), standard_(standard) {}
+
+ private:
+  void do_solve(const OtProblem&, const SolverOptions&, const SolveClock&,
+                OtResult& result) const override {
+    result.plan = Eigen::MatrixXd::Ones(2, 2);  // half-written state must not leak out
+    if (standard_) throw std::bad_alloc();
+    throw 42;
+  }
+  bool standard_;
+};
+
+TEST(Registry, ABackendThatThrowsFailsTheSolveOnly) {
+  SolverRegistry registry;
+  registry.add(std::make_unique<Throwing>(true));
+  registry.add(std::make_unique<Throwing>(false));
+  const OtProblem p = random_uniform_problem(2, 2, 0.1, 1.0, 1);
+  for (const char* name : {"throws_std", "throws_other"}) {
+    const OtResult r = registry.solve(name, p);
+    EXPECT_EQ(r.status, Status::kNumericalFailure) << name;
+    EXPECT_EQ(r.message.rfind("the backend threw", 0), 0u) << r.message;
+    EXPECT_EQ(r.plan.size(), 0);
+    EXPECT_FALSE(r.evaluation.has_value());
+    EXPECT_EQ(r.solver, name);
+  }
 }
 
 TEST(Registry, UnavailableBackendReportsWhy) {

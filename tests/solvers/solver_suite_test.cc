@@ -23,9 +23,6 @@ struct Expectation {
   // ~1e16 below the largest (entropic_dual.h): on such fixtures they may stop short of tol, and
   // must then say so (stalled or iteration_limit) with the objective still right.
   bool limited_by_plan_range = false;
-  // L-BFGS on the dual may stop (stalled) within this factor of tol where a line search runs out
-  // of precision; the plan is then checked as if it had converged. 1 = must converge.
-  double may_stall_within = 1.0;
 };
 
 Expectation expectation_for(const std::string& solver) {
@@ -37,8 +34,8 @@ Expectation expectation_for(const std::string& solver) {
       // resolved to the barrier's accuracy, so their log-stationarity is not promised.
       {"ipopt_uot", {100.0, kInf}},
       {"newton_cholmod", {1.0, 1e-8}},
-      {"nlopt_dual", {1.0, 1e-8, 0.0, true, 10.0}},
-      {"ceres_dual", {1.0, 1e-8, 0.0, true, 10.0}},
+      {"nlopt_dual", {1.0, 1e-8, 0.0, true}},
+      {"ceres_dual", {1.0, 1e-8, 0.0, true}},
       // Cross-entropy search: documented at 1e-3 relative objective gap on small problems.
       {"cem_uot", {kInf, kInf, 1e-3}},
   };
@@ -46,8 +43,9 @@ Expectation expectation_for(const std::string& solver) {
   return it == known.end() ? Expectation{1000.0, kInf} : it->second;
 }
 
-// Converged; or, where the backend documents it, stalled within may_stall_within * tol (1e-9,
-// the default), or an approximate search out of rounds (its plan is then checked all the same).
+// Converged; or, where the backend documents it (Capabilities::may_stall_within), stalled within
+// that factor of tol (1e-9, the default); or an approximate search out of rounds. The plan is
+// then checked all the same.
 bool status_is_acceptable(const Expectation& expect, const OtProblem& problem,
                           const OtResult& result) {
   if (result.converged()) return true;
@@ -56,7 +54,8 @@ bool status_is_acceptable(const Expectation& expect, const OtProblem& problem,
     const double residual = problem.balanced()
                                 ? result.evaluation->marginal_residual
                                 : result.evaluation->optimality_residual.value_or(kInf);
-    return residual <= expect.may_stall_within * SolverOptions{}.tol;
+    const double factor = SolverRegistry::instance().find(result.solver)->capabilities().may_stall_within;
+    return residual <= factor * SolverOptions{}.tol;
   }
   return expect.objective_gap > 0.0 && result.status == Status::kIterationLimit;
 }
@@ -177,7 +176,9 @@ TEST_P(SolverSuite, RandomShapesMeetTheSharedConditions) {
         std::printf("%s %ldx%ld: %s, objective gap %.2e\n", GetParam().c_str(),
                     static_cast<long>(shape.n), static_cast<long>(shape.m),
                     std::string(to_string(result.status)).c_str(), gap);
-        if (result.converged()) EXPECT_LE(gap, expect.objective_gap);
+        if (result.converged()) {
+          EXPECT_LE(gap, expect.objective_gap);
+        }
         continue;
       }
       if (problem.balanced()) {
