@@ -6,6 +6,8 @@
 #include <numeric>
 #include <vector>
 
+#include "solvers/safe_exp.h"
+
 namespace hipbot::solvers {
 namespace {
 
@@ -48,7 +50,7 @@ void CrossEntropySearch::sample(const Eigen::MatrixXd& location, double spread,
   if (spread == 0.0) {  // point mass
     if (lognormal) {
       out_log = location;
-      out = location.array().exp();
+      out = exp_or_zero(location.array());
     } else {
       out = location;
     }
@@ -65,7 +67,7 @@ void CrossEntropySearch::sample(const Eigen::MatrixXd& location, double spread,
         out_log.col(j).array() += mass_normal(rng_);
       }
     }
-    out = out_log.array().exp();
+    out = exp_or_zero(out_log.array());
     return;
   }
   const double concentration = 1.0 / spread;
@@ -199,7 +201,7 @@ CrossEntropyOutcome CrossEntropySearch::minimise(const Eigen::MatrixXd& start,
     outcome.iterations = iteration + 1;
     if (converged && converged(spread, outcome.best_value)) break;
   }
-  outcome.mean = lognormal ? Eigen::MatrixXd(location.array().exp()) : location;
+  outcome.mean = lognormal ? Eigen::MatrixXd(exp_or_zero(location.array())) : location;
   outcome.mean_value = rank_value(objective(outcome.mean));
   if (outcome.mean_value <= outcome.best_value) {
     outcome.best_value = outcome.mean_value;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solvers/safe_exp.h"
+
 namespace hipbot::solvers {
 namespace {
 
@@ -45,7 +47,7 @@ bool EntropicDual::evaluate(const double* x, double* value, double* gradient) {
     }
   } else {
     for (Index j = 0; j < m_; ++j) {
-      plan_.col(j).array() = (u.array() + v[j] + neg_cost_over_reg_.col(j).array()).exp();
+      plan_.col(j).array() = exp_or_zero(u.array() + v[j] + neg_cost_over_reg_.col(j).array());
     }
   }
   r_.noalias() = plan_.rowwise().sum();

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "solvers/number_text.h"
+#include "solvers/safe_exp.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -115,7 +116,7 @@ class LogDomainScaling {
     plan.resize(problem_.rows(), problem_.cols());  // same size: the buffer is kept
     const double inv_eps = 1.0 / reg;
     for (Index j = 0; j < C_.cols(); ++j) {
-      plan.col(j).array() = ((f_.array() + g_[j] - C_.col(j).array()) * inv_eps).exp();
+      plan.col(j).array() = exp_or_zero((f_.array() + g_[j] - C_.col(j).array()) * inv_eps);
     }
     result_.plan = std::move(plan);
   }

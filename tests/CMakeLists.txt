@@ -18,6 +18,7 @@ hipbot_test(solvers_test
   solvers/ipopt_uot_test.cc
   solvers/registry_test.cc
   solvers/dual_solvers_test.cc
+  solvers/stress_test.cc
 )
 target_link_libraries(solvers_test PRIVATE hipbot::solvers)
 
