@@ -26,6 +26,15 @@ if(HIPBOT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(HIPBOT_FUZZ "Build the fuzz targets with libFuzzer (clang; see scripts/fuzz.sh)" OFF)
+if(HIPBOT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HIPBOT_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++")
+  endif()
+  # Coverage feedback from the whole library, not only the fuzz targets' own files.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Flags for hipbot's own targets only (never exported to consumers).
 function(hipbot_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -97,6 +97,8 @@ class OtBlender final : public Blender {
   Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
   const PlanReport& last_report() const override { return report_; }
   const Eigen::MatrixXd& last_cost_matrix() const { return last_costs_; }
+  // The OT problem of the last plan, as handed to the solver (normalised costs, warm start).
+  const solvers::OtProblem& last_problem() const { return problem_; }
 
  private:
   const PlanarRolloutEvaluator& evaluator_;

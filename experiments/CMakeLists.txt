@@ -3,6 +3,7 @@ hipbot_module(experiments
   SOURCES
     solve_json.cc
     solver_comparison.cc
+    agreement.cc
     planar_run.cc
     run_config.cc
     sweep.cc

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/agreement.h"
 #include "experiments/planar_run.h"
 #include "experiments/run_config.h"
 #include "experiments/sweep.h"
@@ -148,6 +149,8 @@ int main(int argc, char** argv) {
   run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));
   run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
   run->add_flag("--json", run_json, "metrics as one JSON line");
+  run->add_option("--record-costs", run_spec.record_costs_jsonl,
+                  "hipbot: write every plan's OT problem as a hipbot-solve JSON line (for agree)");
   run->add_option("--config", config_file, "YAML file with defaults for every option (README)");
 
   std::string experiment_file, experiment_out, shard = "1/1";
@@ -159,6 +162,13 @@ int main(int argc, char** argv) {
   experiment->add_option("--shard", shard, "i/N: run the i-th of N disjoint slices");
   bool validate_only = false;
   experiment->add_flag("--validate-only", validate_only, "check the file and count its episodes, run none");
+
+  std::string agree_file;
+  std::vector<std::string> agree_solvers;
+  auto* agree = app.add_subcommand("agree", "Solve recorded OT problems with every solver; compare");
+  agree->add_option("file", agree_file, "JSON lines from hipbot run --record-costs (or -)")->required();
+  agree->add_option("--solvers", agree_solvers, "only these solvers (default: all available)")
+      ->delimiter(',');
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "Tables of an experiment folder (writes DIR/report.md)");
@@ -214,6 +224,22 @@ int main(int argc, char** argv) {
     return hipbot::experiments::run_solve(in, std::cout, std::cerr, repeat);
   }
   if (*list) return list_solvers(solvers_json);
+  if (*agree) {
+    try {
+      std::ifstream file(agree_file);
+      if (agree_file != "-" && !file) {
+        std::cerr << "file: cannot open '" << agree_file << "'\n";
+        return 2;
+      }
+      const auto problems = hipbot::experiments::read_problem_lines(agree_file == "-" ? std::cin : file);
+      hipbot::experiments::print_agreement(hipbot::experiments::agree(problems, agree_solvers),
+                                           std::cout);
+      return 0;
+    } catch (const hipbot::experiments::InputError& error) {
+      std::cerr << error.what() << '\n';
+      return 2;
+    }
+  }
   try {
     if (*experiment) {
       hipbot::experiments::SweepOptions options;

@@ -3,12 +3,42 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 
+#include "experiments/solve_json.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::experiments {
+namespace {
+
+// Forwards to a hipbot blender and writes each plan's OT problem (cold: no warm start, which
+// depends on the solver that made it) as one `hipbot solve` line.
+class RecordingBlender final : public blending::Blender {
+ public:
+  RecordingBlender(std::unique_ptr<blending::Blender> inner, const std::string& path,
+                   std::string solver)
+      : inner_(std::move(inner)), out_(path), solver_(std::move(solver)) {
+    if (!out_) throw std::invalid_argument("record_costs: cannot write '" + path + "'");
+  }
+  Eigen::MatrixXd plan(const blending::PlanningState& state, const Eigen::MatrixXd& current) override {
+    Eigen::MatrixXd beta = inner_->plan(state, current);
+    const auto& ot = dynamic_cast<const blending::OtBlender&>(*inner_);
+    solvers::OtProblem problem = ot.last_problem();
+    problem.warm_start.reset();
+    out_ << problem_to_json(problem, solver_) << '\n';
+    return beta;
+  }
+  const blending::PlanReport& last_report() const override { return inner_->last_report(); }
+
+ private:
+  std::unique_ptr<blending::Blender> inner_;
+  std::ofstream out_;
+  std::string solver_;
+};
+
+}  // namespace
 
 blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
   envs::PlanarWorld world = [&] {
@@ -36,6 +66,14 @@ blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
   options.solver = spec.solver;
   options.seed = spec.seed;
   std::unique_ptr<blending::Blender> blender = blending::make_blender(spec.method, evaluator, options);
+  if (!spec.record_costs_jsonl.empty()) {
+    if (dynamic_cast<const blending::OtBlender*>(blender.get()) == nullptr) {
+      throw std::invalid_argument("record_costs: only the hipbot method solves OT problems (got " +
+                                  spec.method + ")");
+    }
+    blender = std::make_unique<RecordingBlender>(std::move(blender), spec.record_costs_jsonl,
+                                                 spec.solver);
+  }
   return blending::run_episode(world, bank, *blender, spec.episode);
 }
 

@@ -27,6 +27,9 @@ struct PlanarRunSpec {
   blending::BlenderOptions blender;
   blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written
+  // hipbot only: every plan's OT problem, one `hipbot solve` JSON line each (for `hipbot agree`);
+  // empty: not written.
+  std::string record_costs_jsonl;
 };
 
 // Throws std::invalid_argument naming the field for unknown env/method/solver.

@@ -177,6 +177,34 @@ SolveRequest parse_solve_request(std::string_view json_text) {
   return request;
 }
 
+std::string problem_to_json(const solvers::OtProblem& problem, const std::string& solver) {
+  std::ostringstream out;
+  out << "{\"C\":[";
+  for (Eigen::Index i = 0; i < problem.rows(); ++i) {
+    if (i > 0) out << ',';
+    write_vector(out, problem.C.row(i).transpose());
+  }
+  out << "],\"a\":";
+  write_vector(out, problem.a);
+  out << ",\"b\":";
+  write_vector(out, problem.b);
+  out << ",\"reg\":";
+  write_number(out, problem.reg);
+  auto side = [&](double reg_m) {
+    if (std::isfinite(reg_m)) {
+      write_number(out, reg_m);
+    } else {
+      out << "\"inf\"";
+    }
+  };
+  out << ",\"reg_m\":[";
+  side(problem.reg_m_a);
+  out << ',';
+  side(problem.reg_m_b);
+  out << "],\"solver\":" << json(solver).dump() << '}';
+  return out.str();
+}
+
 std::string result_to_json(const solvers::OtResult& result) {
   std::ostringstream out;
   const auto evaluation = result.evaluation.value_or(solvers::PlanEvaluation{});

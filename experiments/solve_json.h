@@ -40,6 +40,10 @@ SolveRequest parse_solve_request(std::string_view json_text);
 
 std::string result_to_json(const solvers::OtResult& result);
 
+// The input format for `problem` (no options, no warm start): parse_solve_request reads it back
+// to the same numbers (17 significant digits). One line; `hipbot run --record-costs` writes these.
+std::string problem_to_json(const solvers::OtProblem& problem, const std::string& solver);
+
 // `hipbot solve`: reads a request, solves it with the registry, prints one line. Returns the exit
 // code: 0 when a result was printed, 2 for invalid input ("field: reason" on err, nothing on out).
 // With repeat > 1 the problem is solved that many times and time_s is the fastest solve (for

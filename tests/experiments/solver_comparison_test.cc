@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "experiments/agreement.h"
+#include "experiments/planar_run.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
 
@@ -39,6 +42,54 @@ TEST(SolverComparison, DefaultCasesConvergeAndAgree) {
   std::ostringstream table;
   print_comparison(rows, table);
   EXPECT_NE(table.str().find("sinkhorn_unbalanced"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hipbot::experiments
+
+namespace hipbot::experiments {
+namespace {
+
+// `hipbot run --record-costs` then `hipbot agree`: the recorded problems read back to the same
+// numbers, and two independent exact solvers give the controller the same temperatures.
+TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
+  PlanarRunSpec spec;
+  spec.env = "maze";
+  spec.method = "hipbot";
+  spec.seed = 3;
+  spec.world.max_steps = 15;
+  spec.record_costs_jsonl = ::testing::TempDir() + "/recorded_costs.jsonl";
+  const auto episode = run_planar_episode(spec);
+  std::ifstream in(spec.record_costs_jsonl);
+  const std::vector<SolveRequest> problems = read_problem_lines(in);
+  ASSERT_EQ(static_cast<int>(problems.size()), episode.metrics.plans);
+  // The text form is exact: writing a read problem gives the same line.
+  EXPECT_EQ(problem_to_json(problems[0].problem, "x"),
+            problem_to_json(parse_solve_request(problem_to_json(problems[0].problem, "x")).problem, "x"));
+  EXPECT_EQ(problems[0].solver, "sinkhorn_unbalanced");
+  EXPECT_DOUBLE_EQ(problems[0].problem.reg, spec.blender.reg);
+
+  const AgreementReport report = agree(problems, {"sinkhorn_unbalanced", "newton_cholmod"});
+  ASSERT_EQ(report.solvers.size(), 2u);
+  for (const SolverAgreement& row : report.solvers) {
+    SCOPED_TRACE(row.solver);
+    EXPECT_EQ(row.problems, episode.metrics.plans);
+    EXPECT_EQ(row.converged, row.problems);
+    EXPECT_LT(row.max_beta_difference, 1e-8);
+  }
+  EXPECT_LT(report.pairwise[0][1], 1e-8);
+  std::ostringstream table;
+  print_agreement(report, table);
+  EXPECT_NE(table.str().find("dbeta"), std::string::npos);
+  EXPECT_THROW(agree(problems, {"no_such_solver"}), InputError);
+}
+
+TEST(Agreement, RecordingNeedsTheHipbotMethod) {
+  PlanarRunSpec spec;
+  spec.method = "rmpflow";
+  spec.world.max_steps = 5;
+  spec.record_costs_jsonl = ::testing::TempDir() + "/never.jsonl";
+  EXPECT_THROW(run_planar_episode(spec), std::invalid_argument);
 }
 
 }  // namespace

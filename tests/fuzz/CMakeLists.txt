@@ -1,16 +1,14 @@
 # Fuzz targets (libFuzzer). With HIPBOT_FUZZ=ON (clang only) they link libFuzzer for campaigns
 # (scripts/fuzz.sh); otherwise they link a replay main, and ctest runs each over its seed corpus
 # in tests/fuzz/corpus/<target>/ — deterministic, in the plain and the sanitizer builds alike.
-option(HIPBOT_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+# HIPBOT_FUZZ itself is declared in the top-level CMakeLists.txt: the libraries need libFuzzer's
+# coverage instrumentation too (-fsanitize=fuzzer-no-link), not only the targets.
 foreach(target solve_json experiment_config)
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_link_libraries(${target}_fuzz PRIVATE hipbot::experiments)
   target_include_directories(${target}_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
   hipbot_target_defaults(${target}_fuzz)
   if(HIPBOT_FUZZ)
-    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-      message(FATAL_ERROR "HIPBOT_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++")
-    endif()
     target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
   else()

@@ -1,0 +1,157 @@
+#include "experiments/agreement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <ostream>
+
+#include "solvers/solver_registry.h"
+
+namespace hipbot::experiments {
+namespace {
+
+// Every column scaled to sum 1 (a column without mass stays zero).
+Eigen::MatrixXd per_agent(const Eigen::MatrixXd& plan) {
+  Eigen::MatrixXd normalised = plan;
+  for (Eigen::Index j = 0; j < plan.cols(); ++j) {
+    const double mass = plan.col(j).sum();
+    if (mass > 0.0) normalised.col(j) /= mass;
+  }
+  return normalised;
+}
+
+}  // namespace
+
+std::vector<SolveRequest> read_problem_lines(std::istream& in) {
+  std::vector<SolveRequest> problems;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      problems.push_back(parse_solve_request(line));
+    } catch (const InputError& error) {
+      throw InputError("line " + std::to_string(number) + ": " + error.what());
+    }
+  }
+  return problems;
+}
+
+AgreementReport agree(const std::vector<SolveRequest>& problems,
+                      const std::vector<std::string>& names) {
+  const auto& registry = solvers::SolverRegistry::instance();
+  std::vector<const solvers::Solver*> chosen;
+  for (const std::string& name : names.empty() ? registry.names() : names) {
+    const solvers::Solver* s = registry.find(name);
+    if (s == nullptr) throw InputError("solvers: unknown or unavailable solver '" + name + "'");
+    chosen.push_back(s);
+  }
+  AgreementReport report;
+  report.problems = static_cast<int>(problems.size());
+  report.solvers.resize(chosen.size());
+  for (size_t k = 0; k < chosen.size(); ++k) report.solvers[k].solver = chosen[k]->name();
+  report.pairwise.assign(chosen.size(), std::vector<double>(chosen.size(), std::nan("")));
+  std::vector<solvers::OtResult> results(chosen.size());
+  for (const SolveRequest& request : problems) {
+    std::string error;
+    const auto problem_class = request.problem.classify(&error);
+    std::vector<bool> ran(chosen.size(), false);
+    int reference = -1;
+    double reference_residual = solvers::kInf;
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      const auto& caps = chosen[k]->capabilities();
+      if (!problem_class || !caps.accepts(*problem_class) || request.problem.C.size() > caps.max_entries) {
+        continue;
+      }
+      results[k] = chosen[k]->solve(request.problem, request.options);
+      ran[k] = true;
+      SolverAgreement& row = report.solvers[k];
+      ++row.problems;
+      row.mean_time_s += results[k].time_s;
+      row.max_time_s = std::max(row.max_time_s, results[k].time_s);
+      if (results[k].converged()) {
+        ++row.converged;
+      } else {
+        ++row.other_statuses[std::string(to_string(results[k].status))];
+      }
+      const double residual =
+          results[k].evaluation ? results[k].evaluation->optimality_residual.value_or(solvers::kInf)
+                                : solvers::kInf;
+      if (results[k].converged() && !caps.approximate && residual < reference_residual) {
+        reference = static_cast<int>(k);
+        reference_residual = residual;
+      }
+    }
+    if (reference < 0) continue;
+    const double mass = results[reference].plan.sum();
+    const double objective = results[reference].evaluation->objective;
+    std::vector<Eigen::MatrixXd> betas(chosen.size());
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      if (ran[k] && results[k].plan.size() > 0) betas[k] = per_agent(results[k].plan);
+    }
+    for (size_t k = 0; k < chosen.size(); ++k) {
+      if (!ran[k] || results[k].plan.size() == 0) continue;
+      SolverAgreement& row = report.solvers[k];
+      row.max_plan_difference = std::max(
+          row.max_plan_difference, (results[k].plan - results[reference].plan).cwiseAbs().maxCoeff() / mass);
+      row.max_beta_difference = std::max(
+          row.max_beta_difference, (betas[k] - betas[reference]).cwiseAbs().maxCoeff());
+      row.max_objective_gap = std::max(row.max_objective_gap,
+                                       std::abs(results[k].evaluation->objective - objective) /
+                                           std::max(1.0, std::abs(objective)));
+      for (size_t t = 0; t < chosen.size(); ++t) {
+        if (!ran[t] || results[t].plan.size() == 0) continue;
+        const double difference = (betas[k] - betas[t]).cwiseAbs().maxCoeff();
+        double& cell = report.pairwise[k][t];
+        cell = std::isnan(cell) ? difference : std::max(cell, difference);
+      }
+    }
+  }
+  for (SolverAgreement& row : report.solvers) {
+    if (row.problems > 0) row.mean_time_s /= row.problems;
+  }
+  return report;
+}
+
+void print_agreement(const AgreementReport& report, std::ostream& out) {
+  char line[256];
+  out << report.problems << " problems\n\n"
+      << "| solver | solved | converged | other statuses | mean time [us] | max time [us] | max dP vs ref | max dbeta vs ref | max obj. gap |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<size_t> shown;
+  for (size_t k = 0; k < report.solvers.size(); ++k) {
+    if (report.solvers[k].problems > 0) shown.push_back(k);
+  }
+  for (const size_t k : shown) {
+    const SolverAgreement& row = report.solvers[k];
+    std::string others;
+    for (const auto& [status, count] : row.other_statuses) {
+      others += (others.empty() ? "" : ", ") + status + " " + std::to_string(count);
+    }
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %s | %.1f | %.1f | %.1e | %.1e | %.1e |\n",
+                  row.solver.c_str(), row.problems, row.converged,
+                  others.empty() ? "-" : others.c_str(), row.mean_time_s * 1e6, row.max_time_s * 1e6,
+                  row.max_plan_difference, row.max_beta_difference, row.max_objective_gap);
+    out << line;
+  }
+  out << "\nLargest difference of the per-agent normalised plans (beta), solver against solver, "
+         "over the problems:\n\n| |";
+  for (const size_t k : shown) out << ' ' << report.solvers[k].solver << " |";
+  out << "\n|---|";
+  for (size_t k = 0; k < shown.size(); ++k) out << "---|";
+  out << '\n';
+  for (const size_t s : shown) {
+    out << "| " << report.solvers[s].solver << " |";
+    for (const size_t t : shown) {
+      std::snprintf(line, sizeof line, " %.1e |", report.pairwise[s][t]);
+      out << line;
+    }
+    out << '\n';
+  }
+  out << "\nref: per problem, the converged exact (not approximate) solver with the smallest "
+         "optimality residual.\ndP: |P - P_ref| / sum(P_ref). dbeta: the same with every column "
+         "scaled to sum 1 (the blended action\ndoes not change when an agent's temperatures are "
+         "scaled, so dbeta is what the controller sees).\n";
+}
+
+}  // namespace hipbot::experiments

@@ -1,0 +1,46 @@
+#pragma once
+// `hipbot agree FILE`: every recorded OT problem (one `hipbot solve` JSON line each, as written by
+// `hipbot run --record-costs`) solved by every available solver that accepts it; how far the
+// solvers' plans and objectives are apart, solver against solver, and their time per solve.
+
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiments/solve_json.h"
+
+namespace hipbot::experiments {
+
+struct SolverAgreement {
+  std::string solver;
+  int problems = 0;
+  int converged = 0;
+  std::map<std::string, int> other_statuses;  // status name -> count
+  double mean_time_s = 0.0;
+  double max_time_s = 0.0;
+  // Against each problem's reference (its converged exact solver with the smallest residual):
+  // largest |P - P_ref| / sum(P_ref); largest difference of the per-agent normalised plans
+  // (every column scaled to sum 1: the blended action is invariant to that scaling, so this is
+  // what the controller sees, even when the plan's mass is 1e-20); and
+  // |objective - objective_ref| / max(1, |objective_ref|).
+  double max_plan_difference = 0.0;
+  double max_beta_difference = 0.0;
+  double max_objective_gap = 0.0;
+};
+
+struct AgreementReport {
+  int problems = 0;
+  std::vector<SolverAgreement> solvers;
+  // pairwise[s][t]: largest difference of the per-agent normalised plans over the problems both
+  // solved.
+  std::vector<std::vector<double>> pairwise;
+};
+
+// `solvers` empty: every available solver. Throws InputError for an unreadable line (naming it).
+AgreementReport agree(const std::vector<SolveRequest>& problems,
+                      const std::vector<std::string>& solvers);
+std::vector<SolveRequest> read_problem_lines(std::istream& in);
+void print_agreement(const AgreementReport& report, std::ostream& out);
+
+}  // namespace hipbot::experiments
