@@ -1,0 +1,232 @@
+#!/usr/bin/python3
+"""Plots of an experiment folder (`hipbot experiment ... --out DIR`) as PNG, with Debian's
+matplotlib (run with /usr/bin/python3):
+
+  plot_sweep.py stress  DIR [--out F.png]   success, safety and collision-free success against the
+                                            grid's obstacle levels, one line per method set-up
+                                            (stress_methods, stress_hipbot)
+  plot_sweep.py horizon DIR [--out F.png]   success and safety against cost.horizon, per world
+                                            (horizon_ablation)
+  plot_sweep.py rates   DIR [--out F.png]   mean planning rate per method set-up (log scale)
+  plot_sweep.py reach   DIR [--out F.png]   measured box success against box height beside the
+                                            reach model of docs/feasibility_2d.md point 3
+                                            (reach_ablation)
+
+Every point is a share of episodes with its 95 % Wilson interval; the number of episodes per point
+is in the legend. Values of a key that the grid does not vary are taken from the experiment's
+`base`, then from the row's metrics, then from the run-config defaults (planar_defaults.yaml)."""
+import argparse
+import json
+import math
+import os
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import yaml  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULTS = os.path.join(HERE, "..", "experiments", "configs", "planar_defaults.yaml")
+
+
+def dotted(mapping, key):
+    node = mapping
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+class Sweep:
+    def __init__(self, folder):
+        self.folder = folder
+        with open(os.path.join(folder, "config.yaml")) as f:
+            self.config = yaml.safe_load(f)
+        with open(DEFAULTS) as f:
+            self.defaults = yaml.safe_load(f)
+        self.rows = []
+        with open(os.path.join(folder, "results.jsonl")) as f:
+            for line in f:
+                try:
+                    row = json.loads(line)
+                except json.JSONDecodeError:
+                    continue  # a torn last line
+                if row.get("status") == "ok":
+                    self.rows.append(row)
+
+    def value(self, row, key):
+        for source in (row["params"], self.config.get("base") or {}, row["metrics"], self.defaults):
+            found = dotted(source, key)
+            if found is not None:
+                return found
+        return None
+
+    def grid_keys(self):
+        return list((self.config.get("grid") or {}).keys())
+
+    def setup(self, row):
+        """The method set-up: the variant's parameters without the grid's keys and the seed."""
+        params = dict(row["params"])
+        params.pop("seed", None)
+        for key in self.grid_keys():
+            head = key.split(".")[0]
+            if head in params and "." not in key:
+                params.pop(head)
+            elif head in params and isinstance(params[head], dict):
+                inner = dict(params[head])
+                inner.pop(key.split(".", 1)[1], None)
+                if inner:
+                    params[head] = inner
+                else:
+                    params.pop(head)
+        method = row["metrics"].get("method", "?")
+        horizon = row["metrics"].get("horizon")
+        solver = row["metrics"].get("solver")
+        label = method + (f" h={horizon}" if horizon is not None else "")
+        if method == "hipbot" and solver not in (None, "sinkhorn_unbalanced"):
+            label += f" [{solver}]"
+        extra = {k: v for k, v in params.items() if k not in ("method", "cost", "solver")}
+        if extra:
+            label += " " + json.dumps(extra, sort_keys=True)
+        return label
+
+
+def share(rows, metric):
+    n = len(rows)
+    k = sum(1 for r in rows if r["metrics"][metric])
+    if n == 0:
+        return float("nan"), 0.0, 0.0, 0
+    p = k / n
+    z = 1.96
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return 100 * p, 100 * (p - (centre - half)), 100 * ((centre + half) - p), n
+
+
+def plot_lines(ax, groups, metric, title):
+    for label, by_x in sorted(groups.items()):
+        xs = sorted(by_x)
+        values = [share(by_x[x], metric) for x in xs]
+        counts = sorted({v[3] for v in values})
+        ax.errorbar(xs, [v[0] for v in values],
+                    yerr=[[v[1] for v in values], [v[2] for v in values]],
+                    marker="o", capsize=3, label=f"{label} (n={'/'.join(map(str, counts))})")
+    ax.set_title(title)
+    ax.set_ylim(-5, 105)
+    ax.grid(alpha=0.3)
+
+
+def stress(sweep, out):
+    keys = sweep.grid_keys()
+    x_key = keys[-1]                       # the innermost level, on the x axis
+    facet_keys = keys[:-1]                 # the others, one row of panels per combination
+    facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    for row in sweep.rows:
+        facet = ", ".join(f"{k}={sweep.value(row, k)}" for k in facet_keys) or "all"
+        facets[facet][sweep.setup(row)][sweep.value(row, x_key)].append(row)
+    metrics = [("reached", "reached the goal"), ("safe", "safe (no collision)"),
+               ("success", "collision-free success")]
+    fig, axes = plt.subplots(len(facets), 3, figsize=(15, 3.6 * len(facets)), squeeze=False)
+    for r, (facet, groups) in enumerate(sorted(facets.items())):
+        for c, (metric, name) in enumerate(metrics):
+            plot_lines(axes[r][c], groups, metric, f"{name} — {facet}")
+            axes[r][c].set_xlabel(x_key)
+            axes[r][c].set_ylabel("% of episodes")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(f"{sweep.config.get('name')}: {len(sweep.rows)} episodes")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def horizon(sweep, out):
+    groups = defaultdict(lambda: defaultdict(list))
+    for row in sweep.rows:
+        groups[f"{row['metrics']['env']}"][sweep.value(row, "cost.horizon")].append(row)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for ax, (metric, name) in zip(axes, [("success", "success"), ("safe", "safe")]):
+        plot_lines(ax, groups, metric, f"HiPBOT {name} against the horizon")
+        ax.set_xlabel("horizon h [steps]")
+        ax.set_ylabel("% of episodes")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def rates(sweep, out):
+    groups = defaultdict(list)
+    for row in sweep.rows:
+        if row["metrics"]["planning_hz"] > 0 and row["metrics"]["method"] != "rmpflow":
+            groups[f"{row['metrics']['env']} {sweep.setup(row)}"].append(row["metrics"]["planning_hz"])
+    labels = sorted(groups)
+    means = [sum(groups[k]) / len(groups[k]) for k in labels]
+    fig, ax = plt.subplots(figsize=(9, 0.45 * len(labels) + 1.5))
+    ax.barh(labels, means)
+    ax.set_xscale("log")
+    ax.set_xlabel("mean planning rate [Hz] (log)")
+    for y, m in enumerate(means):
+        ax.text(m, y, f" {m:.3g}", va="center", fontsize=8)
+    ax.set_title(f"{sweep.config.get('name')}: planning rate per method (one thread)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def reach_px(horizon_steps, gain, damping, dt, unit):
+    """Reach from rest of a curl expert after h steps: v (t - (1 - e^{-d t}) / d), v = k / d."""
+    t = horizon_steps * dt
+    v = gain / damping
+    return unit * v * (t - (1 - math.exp(-damping * t)) / damping)
+
+
+def reach_model_success(height, reach, radius, jitter):
+    """Share of start offsets |y0| <= jitter from which a curl rollout reaches the box corner:
+    the corner is height / 2 + radius - |y0| away."""
+    needed = height / 2 + radius
+    return 100 * min(1.0, max(0.0, (jitter - (needed - reach)) / jitter))
+
+
+def reach(sweep, out):
+    facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    for row in sweep.rows:
+        gain = sweep.value(row, "experts.curl.gain")
+        facets[gain][sweep.value(row, "cost.horizon")][sweep.value(row, "box.height")].append(row)
+    dt = sweep.value(sweep.rows[0], "world.dt")
+    unit = sweep.value(sweep.rows[0], "experts.length_unit")
+    damping = sweep.value(sweep.rows[0], "experts.curl.damping")
+    radius = sweep.value(sweep.rows[0], "world.robot_radius")
+    jitter = sweep.value(sweep.rows[0], "box.lateral_jitter")
+    fig, axes = plt.subplots(1, len(facets), figsize=(6 * len(facets), 4.2), squeeze=False)
+    for ax, (gain, groups) in zip(axes[0], sorted(facets.items())):
+        plot_lines(ax, {f"h={h} measured": g for h, g in groups.items()}, "success",
+                   f"box success, curl gain {gain} u/s^2")
+        heights = sorted({x for g in groups.values() for x in g})
+        for h in sorted(groups):
+            r = reach_px(h, gain, damping, dt, unit)
+            ax.plot(heights, [reach_model_success(H, r, radius, jitter) for H in heights], "--",
+                    label=f"h={h} reach model ({r:.0f} px)")
+        ax.set_xlabel("box height [px]")
+        ax.set_ylabel("% of episodes")
+        ax.legend(fontsize=7)
+    fig.suptitle("Measured success beside the reach model (docs/feasibility_2d.md point 3)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("kind", choices=["stress", "horizon", "rates", "reach"])
+    parser.add_argument("folder")
+    parser.add_argument("--out", help="PNG path (default: FOLDER/<kind>.png)")
+    args = parser.parse_args()
+    sweep = Sweep(args.folder)
+    if not sweep.rows:
+        raise SystemExit(f"{args.folder}: no finished episodes")
+    out = args.out or os.path.join(args.folder, f"{args.kind}.png")
+    {"stress": stress, "horizon": horizon, "rates": rates, "reach": reach}[args.kind](sweep, out)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
