@@ -109,7 +109,9 @@ PlanarWorld make_box_world(const BoxWorldConfig& config, std::uint64_t seed);
 // The maze world: K circular obstacles sampled in the region between a random start and goal.
 struct MazeWorldConfig {
   PlanarWorldConfig world;
-  int obstacles = 15;
+  // 10: static RMPflow then succeeds in 76 % of 100 seeds, the paper's 73 % being the target
+  // (experiments/configs/maze_calibration.yaml; 15 obstacles gave 51 %, 12 gave 66 %).
+  int obstacles = 10;
   double min_radius = 10.0;           // px
   double max_radius = 20.0;           // px
   double start_goal_distance = 300.0; // px

@@ -193,6 +193,9 @@ Experiment load_experiment(const std::string& yaml_text) {
     return expand_experiment(root, yaml_text);
   } catch (const YAML::Exception& error) {
     throw ConfigError(std::string("experiment: unexpected YAML shape: ") + error.what());
+  } catch (const nlohmann::json::exception& error) {
+    // Episode keys are JSON: a string that is not UTF-8 cannot be one (found by fuzzing).
+    throw ConfigError(std::string("experiment: a value cannot be an episode key: ") + error.what());
   }
 }
 

@@ -27,7 +27,7 @@ box:                     # the box world
   travel: 20.0           # dynamic: the box moves up or down and bounces within centre +- this
 
 maze:                    # the maze world
-  obstacles: 15
+  obstacles: 10           # calibrated: static RMPflow succeeds in 76 % (paper 73 %), maze_calibration.yaml
   min_radius: 10.0
   max_radius: 20.0
   start_goal_distance: 300.0
