@@ -24,48 +24,33 @@ function(hipbot_backend_missing backend package)
   message(WARNING "hipbot: backend '${backend}' compiled out: package '${package}' not found")
 endfunction()
 
+# Records whether a backend's package was found: sets HIPBOT_HAVE_<flag> to ON or OFF.
+function(hipbot_backend_found flag found backend package)
+  if(found)
+    set(HIPBOT_HAVE_${flag} ON PARENT_SCOPE)
+  else()
+    set(HIPBOT_HAVE_${flag} OFF PARENT_SCOPE)
+    hipbot_backend_missing(${backend} ${package})
+  endif()
+endfunction()
+
 # ipopt_uot: Debian's Ipopt 3.11 ships pkg-config metadata only; its headers need the cflags
 # (-DHAVE_CSTDDEF) or IpTNLP.hpp fails to compile.
 pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
-if(IPOPT_FOUND)
-  set(HIPBOT_HAVE_IPOPT ON)
-else()
-  set(HIPBOT_HAVE_IPOPT OFF)
-  hipbot_backend_missing(ipopt_uot coinor-libipopt-dev)
-endif()
+hipbot_backend_found(IPOPT "${IPOPT_FOUND}" ipopt_uot coinor-libipopt-dev)
 
 # exact_lp: LEMON's network simplex is header-only; liblemon.a is not needed.
 find_path(LEMON_INCLUDE_DIR lemon/network_simplex.h)
-if(LEMON_INCLUDE_DIR)
-  set(HIPBOT_HAVE_LEMON ON)
-else()
-  set(HIPBOT_HAVE_LEMON OFF)
-  hipbot_backend_missing(exact_lp liblemon-dev)
-endif()
+hipbot_backend_found(LEMON "${LEMON_INCLUDE_DIR}" exact_lp liblemon-dev)
 
-# nlopt_dual: NLopt ships a CMake config in Debian (libnlopt-dev).
+# nlopt_dual and the nlopt_blackbox blender: NLopt ships a CMake config in Debian (libnlopt-dev).
 find_package(NLopt 2.6 CONFIG QUIET)
-if(NLopt_FOUND)
-  set(HIPBOT_HAVE_NLOPT ON)
-else()
-  set(HIPBOT_HAVE_NLOPT OFF)
-  hipbot_backend_missing(nlopt_dual libnlopt-dev)
-endif()
+hipbot_backend_found(NLOPT "${NLopt_FOUND}" nlopt_dual libnlopt-dev)
 
 # ceres_dual: Ceres 2.1's config (libceres-dev) finds its own glog, SuiteSparse, ...
 find_package(Ceres 2.0 CONFIG QUIET)
-if(Ceres_FOUND)
-  set(HIPBOT_HAVE_CERES ON)
-else()
-  set(HIPBOT_HAVE_CERES OFF)
-  hipbot_backend_missing(ceres_dual libceres-dev)
-endif()
+hipbot_backend_found(CERES "${Ceres_FOUND}" ceres_dual libceres-dev)
 
 # newton_cholmod: SuiteSparse CHOLMOD (libsuitesparse-dev), through cmake/FindCHOLMOD.cmake.
 find_package(CHOLMOD QUIET)
-if(CHOLMOD_FOUND)
-  set(HIPBOT_HAVE_CHOLMOD ON)
-else()
-  set(HIPBOT_HAVE_CHOLMOD OFF)
-  hipbot_backend_missing(newton_cholmod libsuitesparse-dev)
-endif()
+hipbot_backend_found(CHOLMOD "${CHOLMOD_FOUND}" newton_cholmod libsuitesparse-dev)

@@ -106,14 +106,16 @@ def share(rows, metric):
     return 100 * p, 100 * (p - (centre - half)), 100 * ((centre + half) - p), n
 
 
-def plot_lines(ax, groups, metric, title):
+def plot_lines(ax, groups, metric, title, colour_of=None):
+    colour_of = colour_of or {}
     for label, by_x in sorted(groups.items()):
         xs = sorted(by_x)
         values = [share(by_x[x], metric) for x in xs]
         counts = sorted({v[3] for v in values})
         ax.errorbar(xs, [v[0] for v in values],
                     yerr=[[v[1] for v in values], [v[2] for v in values]],
-                    marker="o", capsize=3, label=f"{label} (n={'/'.join(map(str, counts))})")
+                    marker="o", capsize=3, label=f"{label} (n={'/'.join(map(str, counts))})",
+                    color=colour_of.get(label))
     ax.set_title(title)
     ax.set_ylim(-5, 105)
     ax.grid(alpha=0.3)
@@ -199,13 +201,13 @@ def reach(sweep, out):
     jitter = sweep.value(sweep.rows[0], "box.lateral_jitter")
     fig, axes = plt.subplots(1, len(facets), figsize=(6 * len(facets), 4.2), squeeze=False)
     for ax, (gain, groups) in zip(axes[0], sorted(facets.items())):
-        plot_lines(ax, {f"h={h} measured": g for h, g in groups.items()}, "success",
-                   f"box success, curl gain {gain} u/s^2")
         heights = sorted({x for g in groups.values() for x in g})
-        for h in sorted(groups):
+        for colour, h in enumerate(sorted(groups)):
+            plot_lines(ax, {f"h={h} measured": groups[h]}, "success",
+                       f"box success, curl gain {gain} u/s^2", {f"h={h} measured": f"C{colour}"})
             r = reach_px(h, gain, damping, dt, unit)
             ax.plot(heights, [reach_model_success(H, r, radius, jitter) for H in heights], "--",
-                    label=f"h={h} reach model ({r:.0f} px)")
+                    color=f"C{colour}", label=f"h={h} reach model ({r:.0f} px)")
         ax.set_xlabel("box height [px]")
         ax.set_ylabel("% of episodes")
         ax.legend(fontsize=7)

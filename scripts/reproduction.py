@@ -92,7 +92,7 @@ def main():
             continue
         rows, meta = load_rows(folder)
         lines += [f"Made with `build/experiments/hipbot experiment experiments/configs/{config}.yaml "
-                  f"--out {folder} --jobs 2` at commit `{meta.get('git_commit')}` on "
+                  f"--out {folder}` (any `--jobs`: the deterministic columns do not depend on it) at commit `{meta.get('git_commit')}` on "
                   f"{meta.get('machine', {}).get('cpu', 'unknown CPU')}.", ""]
         lines += table(paper[key], rows, title) + [""]
     with open(args.out, "w") as f:
