@@ -8,6 +8,7 @@ hipbot_module(blending
     rollout_evaluator.cc
     blenders.cc
     episode.cc
+    panda_experts.cc
     thread_pool.cc
   PUBLIC_DEPS hipbot::experts hipbot::envs hipbot::solvers Threads::Threads
 )

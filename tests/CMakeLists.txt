@@ -69,7 +69,8 @@ target_link_libraries(experts_test PRIVATE hipbot::experts)
 hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc)
 target_link_libraries(envs_test PRIVATE hipbot::envs)
 
-hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test.cc)
+hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test.cc
+            blending/panda_experts_test.cc)
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
 # Every shipped experiment file loads and validates.

@@ -1,0 +1,222 @@
+#include "blending/panda_experts.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hipbot::blending {
+namespace {
+
+using envs::PandaKinematics;
+using envs::PandaVector;
+using envs::PointKinematics;
+using experts::ConfigRmp;
+using experts::TaskState;
+
+constexpr int kDof = envs::kPandaDof;
+
+// A 1-D task x = (distance) / unit with J = n^T J_point / unit and the matching curvature term,
+// for a robot point moving relative to a surface point moving at `surface_velocity`.
+TaskState distance_state(double distance, const Eigen::Vector3d& normal, const PointKinematics& point,
+                         const PandaVector& qd, const Eigen::Vector3d& surface_velocity,
+                         double curvature, double unit) {
+  TaskState task;
+  task.x.resize(1);
+  task.xdot.resize(1);
+  task.J.resize(1, kDof);
+  task.Jdot_qdot.resize(1);
+  task.x[0] = distance / unit;
+  task.J = normal.transpose() * point.jacobian / unit;
+  task.xdot[0] = normal.dot(point.jacobian * qd - surface_velocity) / unit;
+  task.Jdot_qdot[0] = (normal.dot(point.jdot_qdot) + curvature) / unit;
+  return task;
+}
+
+// The same for the distance between two robot points (self-collision): J = n^T (J_a - J_b).
+TaskState pair_state(const PointKinematics& a, const PointKinematics& b, double radii,
+                     const PandaVector& qd, double unit) {
+  const Eigen::Vector3d offset = a.position - b.position;
+  const double length = std::max(offset.norm(), 1e-9);
+  const Eigen::Vector3d n = offset / length;
+  const Eigen::Vector3d relative = (a.jacobian - b.jacobian) * qd;
+  const double curvature = (relative.squaredNorm() - std::pow(n.dot(relative), 2)) / length;
+  TaskState task;
+  task.x.resize(1);
+  task.xdot.resize(1);
+  task.J.resize(1, kDof);
+  task.Jdot_qdot.resize(1);
+  task.x[0] = (length - radii) / unit;
+  task.J = n.transpose() * (a.jacobian - b.jacobian) / unit;
+  task.xdot[0] = n.dot(relative) / unit;
+  task.Jdot_qdot[0] = (n.dot(a.jdot_qdot - b.jdot_qdot) + curvature) / unit;
+  return task;
+}
+
+void add_collision(const TaskState& task, const experts::CollisionAvoidanceParams& params, ConfigRmp& into) {
+  experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params), 1.0, into);
+}
+
+// Distance and outward normal from a point to an axis-aligned box (negative inside).
+double box_distance(const PandaWall& wall, const Eigen::Vector3d& p, Eigen::Vector3d& normal) {
+  const Eigen::Vector3d centre = 0.5 * (wall.lower + wall.upper);
+  const Eigen::Vector3d half = 0.5 * (wall.upper - wall.lower);
+  const Eigen::Vector3d local = p - centre;
+  const Eigen::Vector3d outside = (local.cwiseAbs() - half).cwiseMax(0.0);
+  if (outside.squaredNorm() > 0.0) {
+    normal = outside.cwiseProduct(local.cwiseSign()).normalized();
+    return outside.norm();
+  }
+  Eigen::Index axis = 0;
+  const double depth = (half - local.cwiseAbs()).minCoeff(&axis);
+  normal = Eigen::Vector3d::Zero();
+  normal[axis] = local[axis] >= 0.0 ? 1.0 : -1.0;
+  return -depth;
+}
+
+}  // namespace
+
+ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, const PandaVector& q,
+                                      const PandaVector& qd, const PandaScene& scene) const {
+  ConfigRmp rmp(kDof);
+  const double unit = params_.length_unit;
+  const auto& spheres = kinematics.spheres();
+  const auto& model = kinematics.model();
+  switch (i) {
+    case static_cast<int>(PandaExpert::kJointLimits): {
+      for (int j = 0; j < kDof; ++j) {
+        for (const double side : {1.0, -1.0}) {
+          TaskState task;
+          task.x.resize(1);
+          task.xdot.resize(1);
+          task.J = experts::TaskJacobian::Zero(1, kDof);
+          task.Jdot_qdot = experts::TaskVector::Zero(1);
+          const double distance = side > 0 ? q[j] - model.q_min[j] : model.q_max[j] - q[j];
+          task.x[0] = distance / params_.joint_limit_unit;
+          task.J(0, j) = side / params_.joint_limit_unit;
+          task.xdot[0] = side * qd[j] / params_.joint_limit_unit;
+          add_collision(task, params_.joint_limit, rmp);
+        }
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kVelocityLimits): {
+      for (int j = 0; j < kDof; ++j) {
+        const double ratio = std::min(std::abs(qd[j]) / model.qd_max[j], 0.999);
+        const double metric = params_.velocity_limit_metric * ratio * ratio / (1.0 - ratio * ratio);
+        rmp.M(j, j) += metric;
+        rmp.f[j] -= metric * params_.velocity_limit_gain * qd[j];
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kSelfCollision): {
+      for (const auto& [link_a, link_b] : model.self_collision_links) {
+        for (size_t a = 0; a < spheres.size(); ++a) {
+          if (model.spheres[a].link != link_a) continue;
+          for (size_t b = 0; b < spheres.size(); ++b) {
+            if (model.spheres[b].link != link_b) continue;
+            const double radii = model.spheres[a].radius + model.spheres[b].radius;
+            if ((spheres[a].position - spheres[b].position).norm() - radii > params_.collision_cutoff) continue;
+            add_collision(pair_state(spheres[a], spheres[b], radii, qd, unit), params_.collision, rmp);
+          }
+        }
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kTarget): {
+      const PointKinematics& tcp = kinematics.tcp();
+      TaskState task;
+      task.x = (tcp.position - scene.target) / unit;
+      task.J = tcp.jacobian / unit;
+      task.xdot = tcp.jacobian * qd / unit;
+      task.Jdot_qdot = tcp.jdot_qdot / unit;
+      experts::add_pullback(task, experts::goal_attractor(task.x, task.xdot, params_.goal), 1.0, rmp);
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kObstacles): {
+      for (size_t s = 0; s < spheres.size(); ++s) {
+        for (const PandaSphereObstacle& obstacle : scene.obstacles) {
+          const Eigen::Vector3d offset = spheres[s].position - obstacle.centre;
+          const double length = std::max(offset.norm(), 1e-9);
+          const double distance = length - model.spheres[s].radius - obstacle.radius;
+          if (distance > params_.collision_cutoff) continue;
+          const Eigen::Vector3d n = offset / length;
+          const Eigen::Vector3d relative = spheres[s].jacobian * qd - obstacle.velocity;
+          const double curvature = (relative.squaredNorm() - std::pow(n.dot(relative), 2)) / length;
+          add_collision(distance_state(distance, n, spheres[s], qd, obstacle.velocity, curvature, unit),
+                        params_.collision, rmp);
+        }
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kFloor): {
+      for (size_t s = 0; s < spheres.size(); ++s) {
+        if (model.spheres[s].link == 0) continue;  // the base stands on the floor
+        const double distance = spheres[s].position.z() - model.spheres[s].radius - scene.floor_z;
+        if (distance > params_.collision_cutoff) continue;
+        add_collision(distance_state(distance, Eigen::Vector3d::UnitZ(), spheres[s], qd,
+                                     Eigen::Vector3d::Zero(), 0.0, unit),
+                      params_.collision, rmp);
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kBoxWalls): {
+      for (size_t s = 0; s < spheres.size(); ++s) {
+        for (const PandaWall& wall : scene.walls) {
+          Eigen::Vector3d n;
+          const double distance = box_distance(wall, spheres[s].position, n) - model.spheres[s].radius;
+          if (distance > params_.collision_cutoff) continue;
+          // A flat face: no curvature (edges and corners are treated as faces; the walls' metric
+          // only needs the right sign of the approach).
+          add_collision(distance_state(distance, n, spheres[s], qd, Eigen::Vector3d::Zero(), 0.0, unit),
+                        params_.collision, rmp);
+        }
+      }
+      return rmp;
+    }
+    case static_cast<int>(PandaExpert::kDamper): {
+      // experts::damper on the identity task, written out: 7 joints exceed a TaskVector's 4.
+      rmp.M.diagonal().array() += params_.damper.metric;
+      rmp.f -= params_.damper.metric * params_.damper.gain * qd;
+      return rmp;
+    }
+    default: {
+      const int curl = i - static_cast<int>(PandaExpert::kFirstCurl);
+      if (curl < 0 || curl >= 4) return rmp;
+      const PointKinematics& tcp = kinematics.tcp();
+      const Eigen::Vector3d to_target = (scene.target - tcp.position) / unit;
+      const double distance = to_target.norm();
+      if (distance == 0.0) return rmp;
+      const Eigen::Vector3d e = to_target / distance;
+      // Two unit vectors spanning the plane normal to e (the reaching potential's gradient).
+      const Eigen::Vector3d helper = std::abs(e.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d n1 = e.cross(helper).normalized();
+      const Eigen::Vector3d n2 = e.cross(n1);
+      const Eigen::Vector3d n = (curl < 2 ? n1 : n2) * (curl % 2 == 0 ? 1.0 : -1.0);
+      TaskState task;
+      task.x.resize(1);
+      task.xdot.resize(1);
+      task.J.resize(1, kDof);
+      task.Jdot_qdot.resize(1);
+      task.x[0] = 0.0;
+      task.J = n.transpose() * tcp.jacobian / unit;
+      task.xdot[0] = n.dot(tcp.jacobian * qd) / unit;
+      task.Jdot_qdot[0] = n.dot(tcp.jdot_qdot) / unit;
+      experts::add_pullback(task, experts::curl(distance, task.xdot[0], params_.curl), 1.0, rmp);
+      return rmp;
+    }
+  }
+}
+
+PandaVector PandaExpertBank::action(const Eigen::VectorXd& beta, const PandaKinematics& kinematics,
+                                    const PandaVector& q, const PandaVector& qd, const PandaScene& scene,
+                                    experts::ResolveReport* report) const {
+  ConfigRmp blended(kDof);
+  for (int i = 0; i < kPandaExperts; ++i) {
+    if (beta[i] == 0.0) continue;
+    const ConfigRmp rmp = expert_rmp(i, kinematics, q, qd, scene);
+    blended.f += beta[i] * rmp.f;
+    blended.M += beta[i] * rmp.M;
+  }
+  return experts::resolve(blended, 1e-9, report);
+}
+
+}  // namespace hipbot::blending

@@ -1,0 +1,136 @@
+// The Panda's experts: well-formed RMPs everywhere, and each one pushing the way it should.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "blending/panda_experts.h"
+
+namespace hipbot::blending {
+namespace {
+
+using envs::kPandaDof;
+using envs::PandaKinematics;
+using envs::PandaVector;
+
+PandaVector random_configuration(const envs::PandaModel& model, std::mt19937_64& rng) {
+  PandaVector q;
+  for (int k = 0; k < kPandaDof; ++k) {
+    q[k] = std::uniform_real_distribution<double>(model.q_min[k], model.q_max[k])(rng);
+  }
+  return q;
+}
+
+PandaScene scene_with_everything() {
+  PandaScene scene;
+  scene.target = Eigen::Vector3d(0.5, 0.2, 0.3);
+  scene.obstacles.push_back({Eigen::Vector3d(0.4, 0.0, 0.4), Eigen::Vector3d(0.0, 0.1, 0.0), 0.06});
+  scene.walls.push_back({Eigen::Vector3d(0.3, -0.3, 0.0), Eigen::Vector3d(0.32, 0.3, 0.15)});
+  return scene;
+}
+
+TEST(PandaExperts, EveryExpertIsAWellFormedRmp) {
+  PandaKinematics kinematics(envs::default_panda_model());
+  const PandaExpertBank bank;
+  const PandaScene scene = scene_with_everything();
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    const PandaVector q = random_configuration(kinematics.model(), rng);
+    PandaVector qd;
+    for (int k = 0; k < kPandaDof; ++k) qd[k] = std::normal_distribution<double>(0.0, 0.5)(rng);
+    kinematics.evaluate(q, qd);
+    for (int i = 0; i < kPandaExperts; ++i) {
+      SCOPED_TRACE("expert " + std::to_string(i));
+      const experts::ConfigRmp rmp = bank.expert_rmp(i, kinematics, q, qd, scene);
+      ASSERT_EQ(rmp.f.size(), kPandaDof);
+      ASSERT_TRUE(rmp.f.allFinite());
+      ASSERT_TRUE(rmp.M.allFinite());
+      EXPECT_LT((rmp.M - rmp.M.transpose()).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + rmp.M.norm()));
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(rmp.M));
+      EXPECT_GE(eigen.eigenvalues().minCoeff(), -1e-9 * (1.0 + rmp.M.norm()));
+    }
+  }
+}
+
+// Reaching with the target attractor and the damper alone (beta 1, others 0): the TCP ends near
+// the target. Joint-space double integrator at 1 ms for 4 s.
+TEST(PandaExperts, TargetExpertReachesTheTarget) {
+  PandaKinematics kinematics(envs::default_panda_model());
+  const PandaExpertBank bank;
+  PandaScene scene;
+  scene.target = Eigen::Vector3d(0.45, 0.25, 0.35);
+  PandaVector q = kinematics.model().ready, qd = PandaVector::Zero();
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(kPandaExperts);
+  beta[static_cast<int>(PandaExpert::kTarget)] = 1.0;
+  beta[static_cast<int>(PandaExpert::kDamper)] = 1.0;
+  kinematics.evaluate(q, qd);
+  const double start = (kinematics.tcp().position - scene.target).norm();
+  for (int step = 0; step < 4000; ++step) {
+    kinematics.evaluate(q, qd);
+    const PandaVector qdd = bank.action(beta, kinematics, q, qd, scene);
+    qd += 1e-3 * qdd;
+    q += 1e-3 * qd;
+  }
+  kinematics.evaluate(q, qd);
+  const double end = (kinematics.tcp().position - scene.target).norm();
+  EXPECT_GT(start, 0.15);
+  EXPECT_LT(end, 0.01) << "from " << start << " m";
+}
+
+// Each barrier pushes away from what it guards: the resolved action of the expert alone moves
+// the guarded distance apart.
+TEST(PandaExperts, BarriersPushAway) {
+  PandaKinematics kinematics(envs::default_panda_model());
+  const PandaExpertBank bank;
+  const envs::PandaModel& model = kinematics.model();
+  auto alone = [&](PandaExpert expert, const PandaVector& q, const PandaVector& qd, const PandaScene& scene) {
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(kPandaExperts);
+    beta[static_cast<int>(expert)] = 1.0;
+    kinematics.evaluate(q, qd);
+    return bank.action(beta, kinematics, q, qd, scene);
+  };
+  // Joint limit: joint 4 just below its upper limit and moving towards it.
+  PandaVector q = model.ready, qd = PandaVector::Zero();
+  q[3] = model.q_max[3] - 0.02;
+  qd[3] = 0.5;
+  EXPECT_LT(alone(PandaExpert::kJointLimits, q, qd, {})[3], 0.0);
+  // Velocity limit: a fast joint is slowed down.
+  qd = PandaVector::Zero();
+  qd[0] = 0.9 * model.qd_max[0];
+  EXPECT_LT(alone(PandaExpert::kVelocityLimits, model.ready, qd, {})[0], 0.0);
+  // Obstacle just in front of the TCP: the TCP accelerates away from it.
+  kinematics.evaluate(model.ready, PandaVector::Zero());
+  const Eigen::Vector3d tcp = kinematics.tcp().position;
+  const envs::PointKinematics tcp_state = kinematics.tcp();
+  PandaScene scene;
+  scene.target = tcp;
+  scene.obstacles.push_back({tcp + Eigen::Vector3d(0.12, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.05});
+  const PandaVector away = alone(PandaExpert::kObstacles, model.ready, PandaVector::Zero(), scene);
+  EXPECT_LT((tcp_state.jacobian * away).x(), 0.0);
+  // Floor: the hand near the floor is lifted.
+  PandaScene floor;
+  floor.target = tcp;
+  floor.floor_z = tcp.z() - 0.12;
+  EXPECT_GT((tcp_state.jacobian * alone(PandaExpert::kFloor, model.ready, PandaVector::Zero(), floor)).z(), 0.0);
+}
+
+// The data file's self-collision pairs are apart in the ready pose.
+TEST(PandaExperts, ReadyPoseIsFreeOfSelfCollision) {
+  PandaKinematics kinematics(envs::default_panda_model());
+  kinematics.evaluate(kinematics.model().ready, PandaVector::Zero());
+  const auto& model = kinematics.model();
+  for (const auto& [a_link, b_link] : model.self_collision_links) {
+    for (size_t a = 0; a < model.spheres.size(); ++a) {
+      if (model.spheres[a].link != a_link) continue;
+      for (size_t b = 0; b < model.spheres.size(); ++b) {
+        if (model.spheres[b].link != b_link) continue;
+        const double gap = (kinematics.spheres()[a].position - kinematics.spheres()[b].position).norm() -
+                           model.spheres[a].radius - model.spheres[b].radius;
+        EXPECT_GT(gap, 0.0) << "links " << a_link << " and " << b_link;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hipbot::blending
