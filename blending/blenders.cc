@@ -79,6 +79,11 @@ Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixX
     report_ = {PlanOutcome::kFellBack, said};
     return current;
   }
+  // An agent whose temperatures all underflowed has no blend at all (M = 0): keep the plan in force.
+  if (!(result.plan.colwise().sum().array() > 0.0).all()) {
+    report_ = {PlanOutcome::kFellBack, "the plan gives an agent no temperature above zero (" + said + ")"};
+    return current;
+  }
   report_ = result.converged() ? PlanReport{} : PlanReport{PlanOutcome::kLimited, said};
   warm_ = result.potentials;
   return result.plan;

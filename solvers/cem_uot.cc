@@ -28,6 +28,7 @@ struct CemSettings {
     search.initial_mass_spread = 0.5;
     search.mass_spread_floor = 1e-7;
     search.smoothing = 0.7;
+    search.max_spread = 2.0;  // see CrossEntropyOptions::max_spread
   }
 
   static std::vector<OptionSpec> specs() {
@@ -39,6 +40,7 @@ struct CemSettings {
             {"spread_floor", "1e-7", "lower bound on the refitted spread"},
             {"initial_mass_spread", "0.5", "first round's std of log column mass (dirichlet)"},
             {"smoothing", "0.7", "weight of each refit against the previous family, (0, 1]"},
+            {"max_spread", "2", "upper bound on the refitted spreads (flat objectives)"},
             {"spread_tol", "1e-5", "converged when the refitted spread is at most this"},
             {"seed", "0", "random seed (integer)"}};
   }
@@ -55,6 +57,7 @@ struct CemSettings {
     s.search.initial_mass_spread =
         reader.number("initial_mass_spread", s.search.initial_mass_spread, -1e-300, 1e3);
     s.search.smoothing = reader.number("smoothing", s.search.smoothing, 0.0, 1.0);
+    s.search.max_spread = reader.number("max_spread", s.search.max_spread, 0.0, 1e3);
     s.spread_tol = reader.number("spread_tol", s.spread_tol, 0.0, 1e3);
     s.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, 0, 2'000'000'000));
     return s;

@@ -31,6 +31,7 @@ std::string CrossEntropyOptions::validate(const std::string& prefix) const {
     return field("spread_floor", "must be finite and >= 0");
   }
   if (!(smoothing > 0.0 && smoothing <= 1.0)) return field("smoothing", "must be in (0, 1]");
+  if (!(max_spread > 0.0)) return field("max_spread", "must be > 0");
   if (!(initial_mass_spread >= 0.0) || !std::isfinite(initial_mass_spread)) {
     return field("initial_mass_spread", "must be finite and >= 0");
   }
@@ -187,16 +188,18 @@ CrossEntropyOutcome CrossEntropySearch::minimise(const Eigen::MatrixXd& start,
           mass_variance += (log_mass - log_mass_mean).squaredNorm();
         }
         const double fitted_mass = std::sqrt(mass_variance / ((elites - 1) * m));
-        mass_spread = std::max(options_.smoothing * fitted_mass +
-                                   (1.0 - options_.smoothing) * mass_spread,
-                               options_.mass_spread_floor);
+        mass_spread = std::clamp(options_.smoothing * fitted_mass +
+                                     (1.0 - options_.smoothing) * mass_spread,
+                                 options_.mass_spread_floor,
+                                 std::max(options_.mass_spread_floor, options_.max_spread));
         if (!lognormal) {
           for (Index j = 0; j < m; ++j) refit.col(j) *= std::exp(log_mass_mean[j]) / refit.col(j).sum();
         }
       }
     }
     const double keep = 1.0 - options_.smoothing;
-    spread = std::max(options_.smoothing * fitted + keep * spread, options_.spread_floor);
+    spread = std::clamp(options_.smoothing * fitted + keep * spread, options_.spread_floor,
+                        std::max(options_.spread_floor, options_.max_spread));
     location = options_.smoothing * refit + keep * location;
     outcome.iterations = iteration + 1;
     if (converged && converged(spread, outcome.best_value)) break;

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -37,6 +38,9 @@ struct CrossEntropyOptions {
   // Weight of the refit against the previous round's family, in (0, 1]: 1 replaces it (HiPBI);
   // below 1 the spread shrinks more slowly, so the mean can travel further before it collapses.
   double smoothing = 1.0;
+  // Upper bounds on the refitted spreads (inf = none). When the objective is flat, ties make
+  // the elites a random draw and the spread can random-walk upwards without bound.
+  double max_spread = std::numeric_limits<double>::infinity();
   bool sample_column_mass = false;
   double initial_mass_spread = 0.5; // std of log column mass, when sampled
   double mass_spread_floor = 1e-3;

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "blending/episode.h"
+#include "solvers/solver_registry.h"
 
 namespace hipbot::blending {
 namespace {
@@ -201,6 +203,38 @@ TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
   s.world = envs::make_box_world({}, 7);
   const EpisodeMetrics m = run_episode(s.world, s.bank, *blender, episode).metrics;
   EXPECT_EQ(m.plans_limited + m.plan_fallbacks, m.plans);
+}
+
+// A solver whose plan underflowed to zero for an agent: the blend would be undefined (M = 0), so
+// the hipbot blender keeps the temperatures in force and says why.
+class ZeroPlanSolver final : public solvers::Solver {
+ public:
+  ZeroPlanSolver() : Solver("test_zero_plan", [] {
+    solvers::Capabilities caps;
+    caps.problem_classes = {solvers::ProblemClass::kUnbalancedEntropic};
+    return caps;
+  }()) {}
+
+ private:
+  void do_solve(const solvers::OtProblem& p, const solvers::SolverOptions&, const solvers::SolveClock&,
+                solvers::OtResult& result) const override {
+    result.plan = Eigen::MatrixXd::Zero(p.rows(), p.cols());
+    result.status = solvers::Status::kConverged;
+    result.message = "all entries underflowed";
+  }
+};
+
+TEST(ClosedLoop, AnAllZeroPlanKeepsTheTemperaturesInForce) {
+  solvers::SolverRegistry::instance().add(std::make_unique<ZeroPlanSolver>());
+  BoxSetup s(envs::make_box_world({}, 7), 10);
+  BlenderOptions options;
+  options.solver = "test_zero_plan";
+  auto blender = make_blender("hipbot", s.evaluator, options);
+  const PlanningState state = snapshot(s.world);
+  const Eigen::MatrixXd current = Eigen::MatrixXd::Constant(s.evaluator.experts(state), 1, 0.5);
+  EXPECT_EQ(blender->plan(state, current), current);
+  EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kFellBack);
+  EXPECT_NE(blender->last_report().message.find("no temperature above zero"), std::string::npos);
 }
 
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
