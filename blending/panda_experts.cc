@@ -55,23 +55,6 @@ void add_collision(const TaskState& task, const experts::CollisionAvoidanceParam
   experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params), 1.0, into);
 }
 
-// Distance and outward normal from a point to an axis-aligned box (negative inside).
-double box_distance(const PandaWall& wall, const Eigen::Vector3d& p, Eigen::Vector3d& normal) {
-  const Eigen::Vector3d centre = 0.5 * (wall.lower + wall.upper);
-  const Eigen::Vector3d half = 0.5 * (wall.upper - wall.lower);
-  const Eigen::Vector3d local = p - centre;
-  const Eigen::Vector3d outside = (local.cwiseAbs() - half).cwiseMax(0.0);
-  if (outside.squaredNorm() > 0.0) {
-    normal = outside.cwiseProduct(local.cwiseSign()).normalized();
-    return outside.norm();
-  }
-  Eigen::Index axis = 0;
-  const double depth = (half - local.cwiseAbs()).minCoeff(&axis);
-  normal = Eigen::Vector3d::Zero();
-  normal[axis] = local[axis] >= 0.0 ? 1.0 : -1.0;
-  return -depth;
-}
-
 }  // namespace
 
 ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, const PandaVector& q,
@@ -133,7 +116,7 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
     }
     case static_cast<int>(PandaExpert::kObstacles): {
       for (size_t s = 0; s < spheres.size(); ++s) {
-        for (const PandaSphereObstacle& obstacle : scene.obstacles) {
+        for (const envs::SphereObstacle& obstacle : scene.obstacles) {
           const Eigen::Vector3d offset = spheres[s].position - obstacle.centre;
           const double length = std::max(offset.norm(), 1e-9);
           const double distance = length - model.spheres[s].radius - obstacle.radius;
@@ -160,9 +143,9 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
     }
     case static_cast<int>(PandaExpert::kBoxWalls): {
       for (size_t s = 0; s < spheres.size(); ++s) {
-        for (const PandaWall& wall : scene.walls) {
+        for (const envs::AxisBox& wall : scene.walls) {
           Eigen::Vector3d n;
-          const double distance = box_distance(wall, spheres[s].position, n) - model.spheres[s].radius;
+          const double distance = envs::signed_distance(wall, spheres[s].position, n) - model.spheres[s].radius;
           if (distance > params_.collision_cutoff) continue;
           // A flat face: no curvature (edges and corners are treated as faces; the walls' metric
           // only needs the right sign of the approach).
@@ -204,6 +187,10 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
       return rmp;
     }
   }
+}
+
+PandaScene scene_of(const envs::PandaWorld& world) {
+  return PandaScene{world.target(), world.obstacles(), world.walls(), 0.0};
 }
 
 PandaVector PandaExpertBank::action(const Eigen::VectorXd& beta, const PandaKinematics& kinematics,

@@ -21,29 +21,21 @@
 #include <vector>
 
 #include "envs/panda_kinematics.h"
+#include "envs/panda_world.h"
 #include "experts/leaf_rmps.h"
 #include "experts/rmp.h"
 
 namespace hipbot::blending {
 
-struct PandaSphereObstacle {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  double radius = 0.05;
-};
-
-// An axis-aligned wall (a thin box) of an open box.
-struct PandaWall {
-  Eigen::Vector3d lower = Eigen::Vector3d::Zero();
-  Eigen::Vector3d upper = Eigen::Vector3d::Zero();
-};
-
+// What the experts see of a world (envs/panda_world.h): the TCP target, the sphere obstacles
+// (with their velocities), the box walls and the floor.
 struct PandaScene {
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // TCP target
-  std::vector<PandaSphereObstacle> obstacles;
-  std::vector<PandaWall> walls;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  std::vector<envs::SphereObstacle> obstacles;
+  std::vector<envs::AxisBox> walls;
   double floor_z = 0.0;
 };
+PandaScene scene_of(const envs::PandaWorld& world);
 
 struct PandaExpertParams {
   double length_unit = 0.1;       // m per internal unit

@@ -132,5 +132,58 @@ TEST(PandaExperts, ReadyPoseIsFreeOfSelfCollision) {
   }
 }
 
+// The box-to-box world with RMPflow's blend (every expert at beta = 1) and no obstacles: the arm
+// goes from above one box to above another without touching anything.
+TEST(PandaWorld, RmpflowBlendGoesBoxToBoxWithoutObstacles) {
+  envs::PandaWorldConfig config;
+  config.obstacles = 0;
+  const envs::PandaModel model = envs::default_panda_model();
+  int reached = 0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    envs::PandaWorld world = envs::make_panda_box_world(model, config, seed);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_FALSE(world.in_collision()) << "the IK start collides";
+    ASSERT_GT(world.distance_to_target(), 0.2);
+    const PandaExpertBank bank;
+    const Eigen::VectorXd beta = Eigen::VectorXd::Ones(kPandaExperts);
+    bool collided = false;
+    while (!world.reached_target() && !world.out_of_steps()) {
+      const PandaVector qdd = bank.action(beta, world.kinematics(), world.q(), world.qd(), scene_of(world));
+      ASSERT_TRUE(qdd.allFinite());
+      world.step(qdd);
+      collided |= world.in_collision();
+    }
+    EXPECT_FALSE(collided);
+    reached += world.reached_target();
+  }
+  // Curls at beta = 1 pull sideways as much as the target pulls in: RMPflow's blend need not
+  // reach every target (the paper's point), but it must reach some and never collide.
+  EXPECT_GE(reached, 1);
+}
+
+TEST(PandaWorld, StartsAboveABoxAndClampsToTheLimits) {
+  const envs::PandaModel model = envs::default_panda_model();
+  envs::PandaWorldConfig config;
+  config.motion = envs::ObstacleMotion::kConstantVelocity;
+  envs::PandaWorld world = envs::make_panda_box_world(model, config, 11);
+  EXPECT_EQ(world.obstacles().size(), 3u);
+  EXPECT_EQ(world.walls().size(), 20u);
+  // The IK start puts the TCP above a box rim, the height the config asks.
+  EXPECT_NEAR(world.kinematics().tcp().position.z(), config.box_size.z() + config.height_above_box, 1e-3);
+  // Huge accelerations are clamped: one step changes qd by at most dt * qdd_max.
+  const PandaVector before = world.qd();
+  world.step(PandaVector::Constant(1e6));
+  EXPECT_LE(((world.qd() - before).cwiseAbs() - config.dt * model.qdd_max).maxCoeff(), 1e-12);
+  for (int k = 0; k < 500; ++k) world.step(PandaVector::Constant(1e6));
+  EXPECT_LE((world.q() - model.q_max).maxCoeff(), 0.0);
+  EXPECT_LE((world.qd().cwiseAbs() - model.qd_max).maxCoeff(), 1e-12);
+  // Moving obstacles stay inside the workspace.
+  for (const envs::SphereObstacle& o : world.obstacles()) {
+    EXPECT_GT(o.velocity.norm(), 0.0);
+    EXPECT_TRUE((o.centre.array() >= config.workspace.lower.array() - 0.05).all());
+    EXPECT_TRUE((o.centre.array() <= config.workspace.upper.array() + 0.05).all());
+  }
+}
+
 }  // namespace
 }  // namespace hipbot::blending

@@ -1,0 +1,163 @@
+#include "envs/panda_world.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace hipbot::envs {
+
+double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, Eigen::Vector3d& normal) {
+  const Eigen::Vector3d centre = 0.5 * (box.lower + box.upper);
+  const Eigen::Vector3d half = 0.5 * (box.upper - box.lower);
+  const Eigen::Vector3d local = p - centre;
+  const Eigen::Vector3d outside = (local.cwiseAbs() - half).cwiseMax(0.0);
+  if (outside.squaredNorm() > 0.0) {
+    normal = outside.cwiseProduct(local.cwiseSign()).normalized();
+    return outside.norm();
+  }
+  Eigen::Index axis = 0;
+  const double depth = (half - local.cwiseAbs()).minCoeff(&axis);
+  normal = Eigen::Vector3d::Zero();
+  normal[axis] = local[axis] >= 0.0 ? 1.0 : -1.0;
+  return -depth;
+}
+
+PandaWorld::PandaWorld(PandaModel model, PandaWorldConfig config)
+    : config_(std::move(config)), kinematics_(std::move(model)) {
+  q_ = kinematics_.model().ready;
+  qd_.setZero();
+  kinematics_.evaluate(q_, qd_);
+}
+
+void PandaWorld::set_scene(std::vector<AxisBox> walls, std::vector<SphereObstacle> obstacles,
+                           const Eigen::Vector3d& target) {
+  walls_ = std::move(walls);
+  obstacles_ = std::move(obstacles);
+  target_ = target;
+}
+
+void PandaWorld::set_state(const PandaVector& q, const PandaVector& qd) {
+  q_ = q;
+  qd_ = qd;
+  kinematics_.evaluate(q_, qd_);
+}
+
+void PandaWorld::step(const PandaVector& qdd) {
+  const PandaModel& m = kinematics_.model();
+  const PandaVector a = qdd.cwiseMax(-m.qdd_max).cwiseMin(m.qdd_max);
+  qd_ = (qd_ + config_.dt * a).cwiseMax(-m.qd_max).cwiseMin(m.qd_max);
+  const PandaVector next = q_ + config_.dt * qd_;
+  for (int k = 0; k < kPandaDof; ++k) {
+    // At a joint limit the joint stops there (the velocity into the limit is lost).
+    if (next[k] < m.q_min[k] || next[k] > m.q_max[k]) qd_[k] = 0.0;
+  }
+  q_ = next.cwiseMax(m.q_min).cwiseMin(m.q_max);
+  for (SphereObstacle& o : obstacles_) {
+    o.centre += config_.dt * o.velocity;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double low = config_.workspace.lower[axis] + o.radius;
+      const double high = config_.workspace.upper[axis] - o.radius;
+      if ((o.centre[axis] < low && o.velocity[axis] < 0) || (o.centre[axis] > high && o.velocity[axis] > 0)) {
+        o.velocity[axis] = -o.velocity[axis];
+      }
+    }
+  }
+  ++steps_;
+  kinematics_.evaluate(q_, qd_);
+}
+
+bool PandaWorld::in_collision() const {
+  const PandaModel& m = kinematics_.model();
+  const auto& spheres = kinematics_.spheres();
+  for (size_t s = 0; s < spheres.size(); ++s) {
+    if (m.spheres[s].link == 0) continue;
+    const Eigen::Vector3d& p = spheres[s].position;
+    const double r = m.spheres[s].radius;
+    if (p.z() - r < 0.0) return true;
+    Eigen::Vector3d normal;
+    for (const AxisBox& wall : walls_) {
+      if (signed_distance(wall, p, normal) < r) return true;
+    }
+    for (const SphereObstacle& o : obstacles_) {
+      if ((p - o.centre).norm() < r + o.radius) return true;
+    }
+  }
+  for (const auto& [link_a, link_b] : m.self_collision_links) {
+    for (size_t a = 0; a < spheres.size(); ++a) {
+      if (m.spheres[a].link != link_a) continue;
+      for (size_t b = 0; b < spheres.size(); ++b) {
+        if (m.spheres[b].link != link_b) continue;
+        if ((spheres[a].position - spheres[b].position).norm() < m.spheres[a].radius + m.spheres[b].radius) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+double PandaWorld::distance_to_target() const { return (kinematics_.tcp().position - target_).norm(); }
+
+PandaVector tcp_inverse_kinematics(const PandaKinematics& kinematics, const PandaVector& q0,
+                                   const Eigen::Vector3d& target, int iterations, double damping) {
+  PandaKinematics solver = kinematics;
+  PandaVector q = q0;
+  const PandaModel& m = kinematics.model();
+  for (int k = 0; k < iterations; ++k) {
+    solver.evaluate(q, PandaVector::Zero());
+    const Eigen::Vector3d error = target - solver.tcp().position;
+    if (error.norm() < 1e-5) break;
+    const PandaJacobian& J = solver.tcp().jacobian;
+    const Eigen::Matrix3d JJt = J * J.transpose() + damping * damping * Eigen::Matrix3d::Identity();
+    q = (q + J.transpose() * JJt.ldlt().solve(error)).cwiseMax(m.q_min).cwiseMin(m.q_max);
+  }
+  return q;
+}
+
+PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig& config,
+                                std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  PandaWorld world(model, config);
+  const double wall = 0.01;
+  const Eigen::Vector3d size = config.box_size;
+  std::vector<Eigen::Vector3d> rims;
+  std::vector<AxisBox> walls;
+  for (const double x : {0.35, 0.6}) {
+    for (const double y : {-0.3, 0.3}) {
+      const Eigen::Vector3d low(x - size.x() / 2, y - size.y() / 2, 0.0);
+      const Eigen::Vector3d high(x + size.x() / 2, y + size.y() / 2, size.z());
+      walls.push_back({low, Eigen::Vector3d(high.x(), high.y(), wall)});                 // bottom
+      walls.push_back({low, Eigen::Vector3d(low.x() + wall, high.y(), high.z())});      // -x side
+      walls.push_back({Eigen::Vector3d(high.x() - wall, low.y(), 0.0), high});          // +x side
+      walls.push_back({low, Eigen::Vector3d(high.x(), low.y() + wall, high.z())});      // -y side
+      walls.push_back({Eigen::Vector3d(low.x(), high.y() - wall, 0.0), high});          // +y side
+      rims.emplace_back(x, y, size.z() + config.height_above_box);
+    }
+  }
+  std::uniform_int_distribution<int> pick(0, 3);
+  const int start_box = pick(rng);
+  int target_box = pick(rng);
+  while (target_box == start_box) target_box = pick(rng);
+  const Eigen::Vector3d start = rims[start_box], target = rims[target_box];
+  // Obstacles around the segment between start and target, above the boxes.
+  std::vector<SphereObstacle> obstacles;
+  std::uniform_real_distribution<double> along(0.25, 0.75), jitter(-0.08, 0.08), unit(-1.0, 1.0);
+  for (int k = 0; k < config.obstacles; ++k) {
+    SphereObstacle o;
+    o.radius = config.obstacle_radius;
+    o.centre = start + along(rng) * (target - start) + Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
+    const bool moving = config.motion == ObstacleMotion::kConstantVelocity ||
+                        (config.motion == ObstacleMotion::kMixed && k % 2 == 1);
+    if (moving) {
+      Eigen::Vector3d direction(unit(rng), unit(rng), unit(rng));
+      o.velocity = config.obstacle_speed * direction.normalized();
+    }
+    obstacles.push_back(o);
+  }
+  world.set_scene(std::move(walls), std::move(obstacles), target);
+  const PandaVector q_start = tcp_inverse_kinematics(world.kinematics(), model.ready, start);
+  world.set_state(q_start, PandaVector::Zero());
+  return world;
+}
+
+}  // namespace hipbot::envs
