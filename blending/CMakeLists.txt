@@ -9,6 +9,7 @@ hipbot_module(blending
     blenders.cc
     episode.cc
     panda_experts.cc
+    panda_rollout.cc
     thread_pool.cc
   PUBLIC_DEPS hipbot::experts hipbot::envs hipbot::solvers Threads::Threads
 )

@@ -144,9 +144,13 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
     case static_cast<int>(PandaExpert::kBoxWalls): {
       for (size_t s = 0; s < spheres.size(); ++s) {
         for (const envs::AxisBox& wall : scene.walls) {
+          const double radius = model.spheres[s].radius;
+          if (envs::signed_distance(wall, spheres[s].position, params_.collision_cutoff + radius) - radius >
+              params_.collision_cutoff) {
+            continue;
+          }
           Eigen::Vector3d n;
-          const double distance = envs::signed_distance(wall, spheres[s].position, n) - model.spheres[s].radius;
-          if (distance > params_.collision_cutoff) continue;
+          const double distance = envs::signed_distance(wall, spheres[s].position, n) - radius;
           // A flat face: no curvature (edges and corners are treated as faces; the walls' metric
           // only needs the right sign of the approach).
           add_collision(distance_state(distance, n, spheres[s], qd, Eigen::Vector3d::Zero(), 0.0, unit),

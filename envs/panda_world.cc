@@ -22,6 +22,15 @@ double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, Eigen::Vect
   return -depth;
 }
 
+double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, double beyond) {
+  const Eigen::Vector3d local = (p - 0.5 * (box.lower + box.upper)).cwiseAbs();
+  const Eigen::Vector3d excess = local - 0.5 * (box.upper - box.lower);
+  const double widest = excess.maxCoeff();
+  if (widest <= 0.0) return widest;  // inside: the nearest face
+  if (widest > beyond) return widest;
+  return excess.cwiseMax(0.0).norm();
+}
+
 PandaWorld::PandaWorld(PandaModel model, PandaWorldConfig config)
     : config_(std::move(config)), kinematics_(std::move(model)) {
   q_ = kinematics_.model().ready;
@@ -74,9 +83,8 @@ bool PandaWorld::in_collision() const {
     const Eigen::Vector3d& p = spheres[s].position;
     const double r = m.spheres[s].radius;
     if (p.z() - r < 0.0) return true;
-    Eigen::Vector3d normal;
     for (const AxisBox& wall : walls_) {
-      if (signed_distance(wall, p, normal) < r) return true;
+      if (signed_distance(wall, p, r) < r) return true;
     }
     for (const SphereObstacle& o : obstacles_) {
       if ((p - o.centre).norm() < r + o.radius) return true;
@@ -139,13 +147,29 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
   int target_box = pick(rng);
   while (target_box == start_box) target_box = pick(rng);
   const Eigen::Vector3d start = rims[start_box], target = rims[target_box];
-  // Obstacles around the segment between start and target, above the boxes.
+  // The start configuration first: obstacles must not begin inside the arm.
+  world.set_scene(walls, {}, target);
+  const PandaVector q_start = tcp_inverse_kinematics(world.kinematics(), model.ready, start);
+  world.set_state(q_start, PandaVector::Zero());
+  // Obstacles around the segment between start and target, above the boxes, redrawn (up to 100
+  // times) while they would touch the arm at the start, with a 5 cm margin.
+  const auto& arm = world.kinematics().spheres();
+  auto clear_of_arm = [&](const SphereObstacle& o) {
+    for (size_t s = 0; s < arm.size(); ++s) {
+      if ((arm[s].position - o.centre).norm() < model.spheres[s].radius + o.radius + 0.05) return false;
+    }
+    return true;
+  };
   std::vector<SphereObstacle> obstacles;
   std::uniform_real_distribution<double> along(0.25, 0.75), jitter(-0.08, 0.08), unit(-1.0, 1.0);
   for (int k = 0; k < config.obstacles; ++k) {
     SphereObstacle o;
     o.radius = config.obstacle_radius;
-    o.centre = start + along(rng) * (target - start) + Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      o.centre = start + along(rng) * (target - start) +
+                 Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
+      if (clear_of_arm(o)) break;
+    }
     const bool moving = config.motion == ObstacleMotion::kConstantVelocity ||
                         (config.motion == ObstacleMotion::kMixed && k % 2 == 1);
     if (moving) {
@@ -155,8 +179,6 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
     obstacles.push_back(o);
   }
   world.set_scene(std::move(walls), std::move(obstacles), target);
-  const PandaVector q_start = tcp_inverse_kinematics(world.kinematics(), model.ready, start);
-  world.set_state(q_start, PandaVector::Zero());
   return world;
 }
 

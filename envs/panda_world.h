@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct SphereObstacle {
 
 // Signed distance from p to the box (negative inside) and the outward normal.
 double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, Eigen::Vector3d& normal);
+// The same distance without the normal, for clearance checks: when the largest per-axis gap (a
+// lower bound of the distance) already exceeds `beyond`, that bound is returned without the
+// square root.
+double signed_distance(const AxisBox& box, const Eigen::Vector3d& p,
+                       double beyond = std::numeric_limits<double>::infinity());
 
 enum class ObstacleMotion { kStatic, kConstantVelocity, kMixed };
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "blending/panda_experts.h"
+#include "blending/panda_rollout.h"
 
 namespace hipbot::blending {
 namespace {
@@ -183,6 +184,47 @@ TEST(PandaWorld, StartsAboveABoxAndClampsToTheLimits) {
     EXPECT_TRUE((o.centre.array() >= config.workspace.lower.array() - 0.05).all());
     EXPECT_TRUE((o.centre.array() <= config.workspace.upper.array() + 0.05).all());
   }
+}
+
+TEST(PandaWorld, BoxDistanceWithAndWithoutNormalAgree) {
+  const envs::AxisBox box{Eigen::Vector3d(0.1, -0.2, 0.0), Eigen::Vector3d(0.3, 0.1, 0.15)};
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> coordinate(-0.5, 0.5);
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng));
+    Eigen::Vector3d normal;
+    const double full = envs::signed_distance(box, p, normal);
+    EXPECT_NEAR(envs::signed_distance(box, p), full, 1e-15);
+    // With a bound, the value is exact below it and a lower bound above it.
+    const double bounded = envs::signed_distance(box, p, 0.1);
+    if (full <= 0.1) {
+      EXPECT_NEAR(bounded, full, 1e-15);
+    } else {
+      EXPECT_LE(bounded, full + 1e-15);
+      EXPECT_GT(bounded, 0.1);
+    }
+  }
+}
+
+// The cost matrix: one finite cost per expert; from rest the target expert's rollout gets closer
+// to the target than the damper's, which stays put.
+TEST(PandaRollout, CostMatrixRanksTheTargetBelowTheDamper) {
+  envs::PandaWorldConfig config;
+  config.obstacles = 3;
+  const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, 5);
+  const PandaExpertBank bank;
+  const PandaRolloutEvaluator evaluator(bank, {});
+  const Eigen::MatrixXd C = evaluator.cost_matrix(world);
+  ASSERT_EQ(C.rows(), kPandaExperts);
+  ASSERT_EQ(C.cols(), 1);
+  EXPECT_TRUE(C.allFinite());
+  EXPECT_GE(C.minCoeff(), 0.0);
+  EXPECT_LT(C(static_cast<int>(PandaExpert::kTarget), 0), C(static_cast<int>(PandaExpert::kDamper), 0));
+  // blended_cost of a one-hot beta is that expert's rollout.
+  Eigen::VectorXd one_hot = Eigen::VectorXd::Zero(kPandaExperts);
+  one_hot[static_cast<int>(PandaExpert::kTarget)] = 1.0;
+  EXPECT_DOUBLE_EQ(evaluator.blended_cost(world, one_hot), C(static_cast<int>(PandaExpert::kTarget), 0));
+  EXPECT_GT(PandaRolloutEvaluator::clearance(world.kinematics(), scene_of(world)), 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#pragma once
+// The HiPBOT planner's cost matrix in the Panda world (paper eq. cost_matrix, as in 2D): one
+// rollout of h steps per expert following that expert alone, under the world's prediction model
+// (the clamped joint-space double integrator; obstacles at constant velocity), scored by
+//   C_i = (1/h) sum_t [ w_g |tcp_t - target| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
+// clearance = the smallest distance of the robot's spheres to the floor, the box walls, the
+// obstacles and, as the paper states, to the robot itself (the self-collision pairs).
+// Lengths in m.
+
+#include <Eigen/Core>
+
+#include "blending/panda_experts.h"
+#include "envs/panda_world.h"
+
+namespace hipbot::blending {
+
+struct PandaCostParams {
+  int horizon = 10;
+  double goal_weight = 100.0;      // w_g per m (1 per cm)
+  double collision_weight = 100.0; // w_c
+  double collision_length = 0.02;  // l, m
+};
+
+class PandaRolloutEvaluator {
+ public:
+  PandaRolloutEvaluator(const PandaExpertBank& bank, PandaCostParams params)
+      : bank_(bank), params_(params) {}
+
+  // n x 1 (n = kPandaExperts), for the world's current state.
+  Eigen::MatrixXd cost_matrix(const envs::PandaWorld& world) const;
+  // One rollout of the blend with temperatures beta (n), scored the same way.
+  double blended_cost(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const;
+
+  // Smallest clearance of the robot in `kinematics`' last evaluated state (m; negative inside).
+  static double clearance(const envs::PandaKinematics& kinematics, const PandaScene& scene);
+
+ private:
+  double rollout(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const;
+
+  const PandaExpertBank& bank_;
+  PandaCostParams params_;
+};
+
+}  // namespace hipbot::blending
