@@ -91,16 +91,10 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
       return rmp;
     }
     case static_cast<int>(PandaExpert::kSelfCollision): {
-      for (const auto& [link_a, link_b] : model.self_collision_links) {
-        for (size_t a = 0; a < spheres.size(); ++a) {
-          if (model.spheres[a].link != link_a) continue;
-          for (size_t b = 0; b < spheres.size(); ++b) {
-            if (model.spheres[b].link != link_b) continue;
-            const double radii = model.spheres[a].radius + model.spheres[b].radius;
-            if ((spheres[a].position - spheres[b].position).norm() - radii > params_.collision_cutoff) continue;
-            add_collision(pair_state(spheres[a], spheres[b], radii, qd, unit), params_.collision, rmp);
-          }
-        }
+      for (const auto& [a, b] : model.self_collision_spheres) {
+        const double radii = model.spheres[a].radius + model.spheres[b].radius;
+        if ((spheres[a].position - spheres[b].position).norm() - radii > params_.collision_cutoff) continue;
+        add_collision(pair_state(spheres[a], spheres[b], radii, qd, unit), params_.collision, rmp);
       }
       return rmp;
     }

@@ -6,32 +6,7 @@
 namespace hipbot::blending {
 
 double PandaRolloutEvaluator::clearance(const envs::PandaKinematics& kinematics, const PandaScene& scene) {
-  const envs::PandaModel& m = kinematics.model();
-  const auto& spheres = kinematics.spheres();
-  double smallest = std::numeric_limits<double>::infinity();
-  for (size_t s = 0; s < spheres.size(); ++s) {
-    if (m.spheres[s].link == 0) continue;
-    const Eigen::Vector3d& p = spheres[s].position;
-    const double r = m.spheres[s].radius;
-    smallest = std::min(smallest, p.z() - r - scene.floor_z);
-    for (const envs::AxisBox& wall : scene.walls) {
-      smallest = std::min(smallest, envs::signed_distance(wall, p, smallest + r) - r);
-    }
-    for (const envs::SphereObstacle& o : scene.obstacles) {
-      smallest = std::min(smallest, (p - o.centre).norm() - r - o.radius);
-    }
-  }
-  for (const auto& [link_a, link_b] : m.self_collision_links) {
-    for (size_t a = 0; a < spheres.size(); ++a) {
-      if (m.spheres[a].link != link_a) continue;
-      for (size_t b = 0; b < spheres.size(); ++b) {
-        if (m.spheres[b].link != link_b) continue;
-        smallest = std::min(smallest, (spheres[a].position - spheres[b].position).norm() -
-                                          m.spheres[a].radius - m.spheres[b].radius);
-      }
-    }
-  }
-  return smallest;
+  return envs::robot_clearance(kinematics, scene.walls, scene.obstacles, scene.floor_z);
 }
 
 double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const {

@@ -10,6 +10,7 @@
 // invariant under its own rotation, so zdot_j = w_j x z_j).
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "envs/panda_model.h"
@@ -37,12 +38,13 @@ class PandaKinematics {
   const std::vector<PointKinematics>& spheres() const { return spheres_; }
   const PointKinematics& tcp() const { return tcp_; }
 
-  const PandaModel& model() const { return model_; }
+  const PandaModel& model() const { return *model_; }
 
  private:
   PointKinematics point(const Eigen::Vector3d& p, int link, const PandaVector& qd) const;
 
-  PandaModel model_;
+  // Shared, so that copying the kinematics for a rollout copies no model data.
+  std::shared_ptr<const PandaModel> model_;
   Eigen::Isometry3d base_;
   // Per evaluate(): frames of links 0..7 and the hand, joint axes and origins, their rates.
   std::array<Eigen::Isometry3d, 9> link_frames_;

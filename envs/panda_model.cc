@@ -72,6 +72,16 @@ PandaModel load_panda_model(const std::string& path) {
     model.self_collision_links.emplace_back(link_index(pair[0].as<std::string>(), path),
                                             link_index(pair[1].as<std::string>(), path));
   }
+  for (const auto& [link_a, link_b] : model.self_collision_links) {
+    for (size_t a = 0; a < model.spheres.size(); ++a) {
+      if (model.spheres[a].link != link_a) continue;
+      for (size_t b = 0; b < model.spheres.size(); ++b) {
+        if (model.spheres[b].link == link_b) {
+          model.self_collision_spheres.emplace_back(static_cast<int>(a), static_cast<int>(b));
+        }
+      }
+    }
+  }
   return model;
 }
 

@@ -36,6 +36,7 @@ struct PandaModel {
   PandaVector ready;         // MoveIt's "ready" configuration
   std::vector<LinkSphere> spheres;
   std::vector<std::pair<int, int>> self_collision_links;  // link pairs Franka checks
+  std::vector<std::pair<int, int>> self_collision_spheres;  // their sphere pairs (indices)
 
   static constexpr int kHandLink = 8;
 };

@@ -75,33 +75,26 @@ void PandaWorld::step(const PandaVector& qdd) {
   kinematics_.evaluate(q_, qd_);
 }
 
-bool PandaWorld::in_collision() const {
-  const PandaModel& m = kinematics_.model();
-  const auto& spheres = kinematics_.spheres();
+bool PandaWorld::in_collision() const { return robot_clearance(kinematics_, walls_, obstacles_, 0.0) < 0.0; }
+
+double robot_clearance(const PandaKinematics& kinematics, const std::vector<AxisBox>& walls,
+                       const std::vector<SphereObstacle>& obstacles, double floor_z) {
+  const PandaModel& m = kinematics.model();
+  const auto& spheres = kinematics.spheres();
+  double smallest = std::numeric_limits<double>::infinity();
   for (size_t s = 0; s < spheres.size(); ++s) {
     if (m.spheres[s].link == 0) continue;
     const Eigen::Vector3d& p = spheres[s].position;
     const double r = m.spheres[s].radius;
-    if (p.z() - r < 0.0) return true;
-    for (const AxisBox& wall : walls_) {
-      if (signed_distance(wall, p, r) < r) return true;
-    }
-    for (const SphereObstacle& o : obstacles_) {
-      if ((p - o.centre).norm() < r + o.radius) return true;
-    }
+    smallest = std::min(smallest, p.z() - r - floor_z);
+    for (const AxisBox& wall : walls) smallest = std::min(smallest, signed_distance(wall, p, smallest + r) - r);
+    for (const SphereObstacle& o : obstacles) smallest = std::min(smallest, (p - o.centre).norm() - r - o.radius);
   }
-  for (const auto& [link_a, link_b] : m.self_collision_links) {
-    for (size_t a = 0; a < spheres.size(); ++a) {
-      if (m.spheres[a].link != link_a) continue;
-      for (size_t b = 0; b < spheres.size(); ++b) {
-        if (m.spheres[b].link != link_b) continue;
-        if ((spheres[a].position - spheres[b].position).norm() < m.spheres[a].radius + m.spheres[b].radius) {
-          return true;
-        }
-      }
-    }
+  for (const auto& [a, b] : m.self_collision_spheres) {
+    smallest = std::min(smallest, (spheres[a].position - spheres[b].position).norm() -
+                                      m.spheres[a].radius - m.spheres[b].radius);
   }
-  return false;
+  return smallest;
 }
 
 double PandaWorld::distance_to_target() const { return (kinematics_.tcp().position - target_).norm(); }

@@ -39,6 +39,12 @@ double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, Eigen::Vect
 double signed_distance(const AxisBox& box, const Eigen::Vector3d& p,
                        double beyond = std::numeric_limits<double>::infinity());
 
+// The smallest distance of the robot's spheres (the base's excepted) to the floor at floor_z,
+// the walls, the obstacles and, through the self-collision pairs, to the robot itself, at the
+// state `kinematics` was last evaluated at (m; negative when something overlaps).
+double robot_clearance(const PandaKinematics& kinematics, const std::vector<AxisBox>& walls,
+                       const std::vector<SphereObstacle>& obstacles, double floor_z);
+
 enum class ObstacleMotion { kStatic, kConstantVelocity, kMixed };
 
 struct PandaWorldConfig {
