@@ -2,6 +2,7 @@
 // finite differences at random in-limit configurations.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
 
 #include "envs/panda_kinematics.h"
@@ -24,6 +25,19 @@ TEST(PandaModel, LoadsTheDataFile) {
   EXPECT_DOUBLE_EQ(model.joints[2].d, 0.316);
   EXPECT_DOUBLE_EQ(model.qd_max[6], 2.61);
   EXPECT_THROW(load_panda_model("/nonexistent/panda.yaml"), std::runtime_error);
+  EXPECT_EQ(model.self_collision_spheres.empty(), false);
+}
+
+TEST(PandaModel, ABrokenFileNamesTheKey) {
+  const std::string path = ::testing::TempDir() + "/broken_panda.yaml";
+  std::ofstream(path) << "dh:\n  joints: [{a: 0, d: 0.333, alpha: 0, offset: 0}]\n";
+  try {
+    load_panda_model(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("dh.joints: must list 7 joints"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(PandaKinematics, ReadyPoseTcpIsWhereTheDataFileSays) {

@@ -84,6 +84,26 @@ TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
   EXPECT_THROW(agree(problems, {"no_such_solver"}), InputError);
 }
 
+TEST(Agreement, AnUnreadableLineIsNamed) {
+  std::istringstream in("\n" + problem_to_json(solvers::make_unbalanced_problem(Eigen::MatrixXd::Ones(1, 1),
+                                                                        Eigen::VectorXd::Ones(1),
+                                                                        Eigen::VectorXd::Ones(1), 0.1, 1.0),
+                                                "sinkhorn_unbalanced") +
+                        "\n{\"C\": [[1]], \"a\": [1], \"b\": [1]}\n");  // no solver
+  try {
+    read_problem_lines(in);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("line 3: ", 0), 0u) << error.what();
+  }
+  try {
+    agree({}, {"no_such_solver"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("solvers: ", 0), 0u) << error.what();
+  }
+}
+
 TEST(Agreement, RecordingNeedsTheHipbotMethod) {
   PlanarRunSpec spec;
   spec.method = "rmpflow";

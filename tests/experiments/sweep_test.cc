@@ -82,6 +82,12 @@ TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
       {"variants: []", "variants"},
       {"variants: [{method: hipbo}]", "method"},
       {"variants: [{method: hipbot, solver: sinkhorn_fast}]", "solver"},
+      {"name: [1, 2]", "name"},
+      {"seeds: {count: 2000000}", "seeds.count"},
+      {"seeds: {first: 9223372036854775807, count: 2}", "seeds.first"},
+      {"grid: {seed: [1, 2], cost.horizon: [1, 2, 3]}\nvariants: [{}, {}]\n"
+       "seeds: {count: 200000}", "seeds.count"},
+      {"grid: {{a: 1}: [1]}", "grid"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

@@ -238,6 +238,20 @@ TEST(DualSolvers, LimitsAreReportedAsSuch) {
   }
 }
 
+TEST(CemUot, BadOptionsNameTheField) {
+  const OtProblem p = random_uniform_problem(4, 1, 0.1, 1.0, 3);
+  struct Case { const char* key; OptionValue value; };
+  for (const Case& c : {Case{"elites", 100.0}, Case{"family", std::string("gaussian")},
+                       Case{"smoothing", 0.0}, Case{"max_spread", -1.0}, Case{"populaton", 8.0}}) {
+    SCOPED_TRACE(c.key);
+    SolverOptions options;
+    options.backend[c.key] = c.value;
+    const OtResult r = SolverRegistry::instance().solve("cem_uot", p, options);
+    EXPECT_EQ(r.status, Status::kInvalidInput);
+    EXPECT_EQ(r.message.rfind(std::string("options.") + c.key + ":", 0), 0u) << r.message;
+  }
+}
+
 TEST(CemUot, SeededAndReproducible) {
   const OtProblem p = random_uniform_problem(6, 1, 0.1, 1.0, 3);
   SolverOptions seeded;
