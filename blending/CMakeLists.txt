@@ -7,7 +7,9 @@ hipbot_module(blending
     planar_experts.cc
     rollout_evaluator.cc
     blenders.cc
-    episode.cc
+    planar_episode.cc
+    control_loop.cc
+    panda_episode.cc
     panda_experts.cc
     panda_rollout.cc
     thread_pool.cc

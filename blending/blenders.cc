@@ -31,16 +31,15 @@ std::optional<CostNormalisation> cost_normalisation_from_string(std::string_view
   return std::nullopt;
 }
 
-Eigen::MatrixXd FixedBlender::plan(const PlanningState&, const Eigen::MatrixXd& current) {
-  return Eigen::MatrixXd::Ones(current.rows(), current.cols());
+Eigen::MatrixXd FixedBlender::plan(const PlanningProblem& problem, const Eigen::MatrixXd&) {
+  return Eigen::MatrixXd::Ones(problem.experts(), problem.agents());
 }
 
-OtBlender::OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
-    : evaluator_(evaluator), options_(std::move(options)) {}
+OtBlender::OtBlender(BlenderOptions options) : options_(std::move(options)) {}
 
-Eigen::MatrixXd OtBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
+Eigen::MatrixXd OtBlender::plan(const PlanningProblem& planning, const Eigen::MatrixXd& current) {
   const solvers::SolveClock clock(options_.time_limit_s);
-  last_costs_ = evaluator_.cost_matrix(state, current);
+  last_costs_ = planning.cost_matrix(current);
   Eigen::MatrixXd C = last_costs_;
   switch (options_.normalisation) {
     case CostNormalisation::kNone: break;
@@ -106,16 +105,16 @@ solvers::CrossEntropyOptions search_options(const BlenderOptions& options) {
 
 }  // namespace
 
-CemBlender::CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options)
-    : evaluator_(evaluator),
-      options_(std::move(options)),
-      search_(search_options(options_), options_.seed) {}
+CemBlender::CemBlender(BlenderOptions options)
+    : options_(std::move(options)), search_(search_options(options_), options_.seed) {}
 
-Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::MatrixXd& current) {
-  const int n = evaluator_.experts(state);
+Eigen::MatrixXd CemBlender::plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) {
+  const int n = problem.experts();
+  const int m = problem.agents();
   const bool dirichlet = options_.distribution == BlenderOptions::Distribution::kDirichlet;
-  const Eigen::VectorXd uniform = dirichlet ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd::Ones(n);
-  if (mean_.size() != n) {
+  const Eigen::MatrixXd uniform =
+      dirichlet ? Eigen::MatrixXd::Constant(n, m, 1.0 / n) : Eigen::MatrixXd::Ones(n, m);
+  if (mean_.rows() != n || mean_.cols() != m) {
     mean_ = uniform;
   } else if (dirichlet) {
     mean_ = (1.0 - options_.warm_start_mix) * mean_ + options_.warm_start_mix * uniform;
@@ -124,13 +123,13 @@ Eigen::MatrixXd CemBlender::plan(const PlanningState& state, const Eigen::Matrix
   }
   const solvers::SolveClock clock(options_.time_limit_s);
   const solvers::CrossEntropyOutcome outcome = search_.minimise(
-      mean_, [&](const Eigen::MatrixXd& beta) { return evaluator_.blended_cost(state, beta); },
+      mean_, [&](const Eigen::MatrixXd& beta) { return problem.blended_cost(beta); },
       &clock);
   if (outcome.iterations == 0) {
     report_ = {PlanOutcome::kFellBack, "time_limit: no CEM round fitted in the planning budget"};
     return current;
   }
-  mean_ = outcome.mean.col(0);
+  mean_ = outcome.mean;
   last_cost_ = outcome.mean_value;
   report_ = outcome.out_of_time
                 ? PlanReport{PlanOutcome::kLimited,
@@ -158,27 +157,19 @@ std::mutex& registry_mutex() {
 }
 std::map<std::string, BlenderFactory>& registry() {
   static std::map<std::string, BlenderFactory> factories{
-      {"rmpflow", [](const PlanarRolloutEvaluator&, const BlenderOptions&) {
-         return std::unique_ptr<Blender>(new FixedBlender());
-       }},
-      {"hipbot", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
-         return std::unique_ptr<Blender>(new OtBlender(e, o));
-       }},
-      {"hipbi", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
-         return std::unique_ptr<Blender>(new CemBlender(e, o));
-       }},
+      {"rmpflow", [](const BlenderOptions&) { return std::unique_ptr<Blender>(new FixedBlender()); }},
+      {"hipbot", [](const BlenderOptions& o) { return std::unique_ptr<Blender>(new OtBlender(o)); }},
+      {"hipbi", [](const BlenderOptions& o) { return std::unique_ptr<Blender>(new CemBlender(o)); }},
 #ifdef HIPBOT_HAVE_NLOPT
-      {"nlopt_blackbox", [](const PlanarRolloutEvaluator& e, const BlenderOptions& o) {
-         return std::unique_ptr<Blender>(new BlackboxBlender(e, o));
-       }},
+      {"nlopt_blackbox",
+       [](const BlenderOptions& o) { return std::unique_ptr<Blender>(new BlackboxBlender(o)); }},
 #endif
   };
   return factories;
 }
 }  // namespace
 
-std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRolloutEvaluator& evaluator,
-                                      const BlenderOptions& options) {
+std::unique_ptr<Blender> make_blender(const std::string& name, const BlenderOptions& options) {
   std::lock_guard<std::mutex> lock(registry_mutex());
   auto it = registry().find(name);
   if (it == registry().end()) {
@@ -186,7 +177,7 @@ std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRollo
     for (const auto& [key, factory] : registry()) known += (known.empty() ? "" : ", ") + key;
     throw std::invalid_argument("method: unknown blender '" + name + "' (known: " + known + ")");
   }
-  return it->second(evaluator, options);
+  return it->second(options);
 }
 
 std::vector<std::string> blender_names() {

@@ -14,11 +14,12 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <random>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "blending/rollout_evaluator.h"
+#include "blending/planning_problem.h"
 #include "solvers/cross_entropy.h"
 #include "solvers/ot_problem.h"
 
@@ -76,15 +77,15 @@ struct PlanReport {
 class Blender {
  public:
   virtual ~Blender() = default;
-  // Temperatures for `state`; `current` is the beta in force (warm starts). Not thread-safe:
-  // a blender keeps its own warm-start state.
-  virtual Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) = 0;
+  // Temperatures (n x m) for `problem`; `current` is the beta in force (warm starts, fallback).
+  // Not thread-safe: a blender keeps its own warm-start state.
+  virtual Eigen::MatrixXd plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) = 0;
   virtual const PlanReport& last_report() const = 0;
 };
 
 class FixedBlender final : public Blender {
  public:
-  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  Eigen::MatrixXd plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) override;
   const PlanReport& last_report() const override { return report_; }
 
  private:
@@ -93,15 +94,14 @@ class FixedBlender final : public Blender {
 
 class OtBlender final : public Blender {
  public:
-  OtBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
-  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  explicit OtBlender(BlenderOptions options);
+  Eigen::MatrixXd plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) override;
   const PlanReport& last_report() const override { return report_; }
   const Eigen::MatrixXd& last_cost_matrix() const { return last_costs_; }
   // The OT problem of the last plan, as handed to the solver (normalised costs, warm start).
   const solvers::OtProblem& last_problem() const { return problem_; }
 
  private:
-  const PlanarRolloutEvaluator& evaluator_;
   BlenderOptions options_;
   solvers::OtProblem problem_;
   std::optional<solvers::Potentials> warm_;
@@ -111,31 +111,28 @@ class OtBlender final : public Blender {
 
 class CemBlender final : public Blender {
  public:
-  CemBlender(const PlanarRolloutEvaluator& evaluator, BlenderOptions options);
-  Eigen::MatrixXd plan(const PlanningState& state, const Eigen::MatrixXd& current) override;
+  explicit CemBlender(BlenderOptions options);
+  Eigen::MatrixXd plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) override;
   const PlanReport& last_report() const override { return report_; }
   // blended_cost of the returned beta, as scored in the last plan.
   double last_cost() const { return last_cost_; }
 
  private:
-  const PlanarRolloutEvaluator& evaluator_;
   BlenderOptions options_;
   solvers::CrossEntropySearch search_;  // keeps its random stream across plans
-  Eigen::VectorXd mean_;  // warm start: the last plan's mean (Dirichlet: on the simplex)
+  Eigen::MatrixXd mean_;  // warm start: the last plan's mean (Dirichlet: columns on the simplex)
   double last_cost_ = 0.0;
   PlanReport report_;
 };
 
 
-using BlenderFactory = std::function<std::unique_ptr<Blender>(const PlanarRolloutEvaluator&,
-                                                              const BlenderOptions&)>;
+using BlenderFactory = std::function<std::unique_ptr<Blender>(const BlenderOptions&)>;
 // Checks the options a blender reads; empty when valid, else "<section>.<field>: reason".
 std::string validate(const BlenderOptions& options);
 
-// Built-ins: rmpflow, hipbot, hipbi, nlopt_blackbox. Throws std::invalid_argument for an unknown name, listing
-// the known ones.
-std::unique_ptr<Blender> make_blender(const std::string& name, const PlanarRolloutEvaluator& evaluator,
-                                      const BlenderOptions& options);
+// Built-ins: rmpflow, hipbot, hipbi, nlopt_blackbox. Throws std::invalid_argument for an unknown
+// name, listing the known ones.
+std::unique_ptr<Blender> make_blender(const std::string& name, const BlenderOptions& options);
 std::vector<std::string> blender_names();
 void register_blender(const std::string& name, BlenderFactory factory);
 

@@ -18,10 +18,7 @@ double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen
   double cost = 0.0;
   kinematics.evaluate(q, qd);  // the world's kinematics are at (q, qd) already; kept explicit
   for (int t = 0; t < params_.horizon; ++t) {
-    const envs::PandaVector qdd =
-        bank_.action(beta, kinematics, q, qd, scene).cwiseMax(-m.qdd_max).cwiseMin(m.qdd_max);
-    qd = (qd + dt * qdd).cwiseMax(-m.qd_max).cwiseMin(m.qd_max);
-    q = (q + dt * qd).cwiseMax(m.q_min).cwiseMin(m.q_max);
+    envs::integrate_joints(m, dt, bank_.action(beta, kinematics, q, qd, scene), q, qd);
     for (envs::SphereObstacle& o : scene.obstacles) o.centre += dt * o.velocity;
     kinematics.evaluate(q, qd);
     const double gap = std::max(clearance(kinematics, scene), 0.0);

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "blending/panda_experts.h"
+#include "blending/planning_problem.h"
 #include "envs/panda_world.h"
 
 namespace hipbot::blending {
@@ -39,6 +40,25 @@ class PandaRolloutEvaluator {
 
   const PandaExpertBank& bank_;
   PandaCostParams params_;
+};
+
+// One planning instant of the Panda world (m = 1 agent); refers to both arguments.
+class PandaPlanningProblem final : public PlanningProblem {
+ public:
+  PandaPlanningProblem(const PandaRolloutEvaluator& evaluator, const envs::PandaWorld& world)
+      : evaluator_(evaluator), world_(world) {}
+  int experts() const override { return kPandaExperts; }
+  int agents() const override { return 1; }
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&) const override {
+    return evaluator_.cost_matrix(world_);
+  }
+  double blended_cost(const Eigen::MatrixXd& beta) const override {
+    return evaluator_.blended_cost(world_, beta.col(0));
+  }
+
+ private:
+  const PandaRolloutEvaluator& evaluator_;
+  const envs::PandaWorld& world_;
 };
 
 }  // namespace hipbot::blending

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "blending/planar_experts.h"
+#include "blending/planning_problem.h"
 #include "blending/thread_pool.h"
 #include "envs/planar_world.h"
 
@@ -69,6 +70,25 @@ class PlanarRolloutEvaluator {
   envs::PlanarWorldConfig world_;
   RolloutCostParams params_;
   std::unique_ptr<ThreadPool> pool_;  // only with params_.threads > 1
+};
+
+// One planning instant of a planar world (m = 1 agent); refers to both arguments.
+class PlanarPlanningProblem final : public PlanningProblem {
+ public:
+  PlanarPlanningProblem(const PlanarRolloutEvaluator& evaluator, const PlanningState& state)
+      : evaluator_(evaluator), state_(state) {}
+  int experts() const override { return evaluator_.experts(state_); }
+  int agents() const override { return 1; }
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const override {
+    return evaluator_.cost_matrix(state_, current_beta);
+  }
+  double blended_cost(const Eigen::MatrixXd& beta) const override {
+    return evaluator_.blended_cost(state_, beta);
+  }
+
+ private:
+  const PlanarRolloutEvaluator& evaluator_;
+  const PlanningState& state_;
 };
 
 }  // namespace hipbot::blending

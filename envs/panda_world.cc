@@ -51,16 +51,20 @@ void PandaWorld::set_state(const PandaVector& q, const PandaVector& qd) {
   kinematics_.evaluate(q_, qd_);
 }
 
-void PandaWorld::step(const PandaVector& qdd) {
-  const PandaModel& m = kinematics_.model();
+void integrate_joints(const PandaModel& m, double dt, const PandaVector& qdd, PandaVector& q,
+                      PandaVector& qd) {
   const PandaVector a = qdd.cwiseMax(-m.qdd_max).cwiseMin(m.qdd_max);
-  qd_ = (qd_ + config_.dt * a).cwiseMax(-m.qd_max).cwiseMin(m.qd_max);
-  const PandaVector next = q_ + config_.dt * qd_;
+  qd = (qd + dt * a).cwiseMax(-m.qd_max).cwiseMin(m.qd_max);
+  const PandaVector next = q + dt * qd;
   for (int k = 0; k < kPandaDof; ++k) {
     // At a joint limit the joint stops there (the velocity into the limit is lost).
-    if (next[k] < m.q_min[k] || next[k] > m.q_max[k]) qd_[k] = 0.0;
+    if (next[k] < m.q_min[k] || next[k] > m.q_max[k]) qd[k] = 0.0;
   }
-  q_ = next.cwiseMax(m.q_min).cwiseMin(m.q_max);
+  q = next.cwiseMax(m.q_min).cwiseMin(m.q_max);
+}
+
+void PandaWorld::step(const PandaVector& qdd) {
+  integrate_joints(kinematics_.model(), config_.dt, qdd, q_, qd_);
   for (SphereObstacle& o : obstacles_) {
     o.centre += config_.dt * o.velocity;
     for (int axis = 0; axis < 3; ++axis) {

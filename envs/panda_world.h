@@ -45,6 +45,12 @@ double signed_distance(const AxisBox& box, const Eigen::Vector3d& p,
 double robot_clearance(const PandaKinematics& kinematics, const std::vector<AxisBox>& walls,
                        const std::vector<SphereObstacle>& obstacles, double floor_z);
 
+// One dt of the joint-space double integrator: qdd clamped to qdd_max, qd to qd_max, q to the
+// joint limits (a joint that reaches a limit stops there). The world and the planner's rollouts
+// both step with it.
+void integrate_joints(const PandaModel& model, double dt, const PandaVector& qdd, PandaVector& q,
+                      PandaVector& qd);
+
 enum class ObstacleMotion { kStatic, kConstantVelocity, kMixed };
 
 struct PandaWorldConfig {

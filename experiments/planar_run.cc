@@ -22,8 +22,8 @@ class RecordingBlender final : public blending::Blender {
       : inner_(std::move(inner)), out_(path), solver_(std::move(solver)) {
     if (!out_) throw std::invalid_argument("record_costs: cannot write '" + path + "'");
   }
-  Eigen::MatrixXd plan(const blending::PlanningState& state, const Eigen::MatrixXd& current) override {
-    Eigen::MatrixXd beta = inner_->plan(state, current);
+  Eigen::MatrixXd plan(const blending::PlanningProblem& planning, const Eigen::MatrixXd& current) override {
+    Eigen::MatrixXd beta = inner_->plan(planning, current);
     const auto& ot = dynamic_cast<const blending::OtBlender&>(*inner_);
     solvers::OtProblem problem = ot.last_problem();
     problem.warm_start.reset();
@@ -65,7 +65,7 @@ blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
   blending::BlenderOptions options = spec.blender;
   options.solver = spec.solver;
   options.seed = spec.seed;
-  std::unique_ptr<blending::Blender> blender = blending::make_blender(spec.method, evaluator, options);
+  std::unique_ptr<blending::Blender> blender = blending::make_blender(spec.method, options);
   if (!spec.record_costs_jsonl.empty()) {
     if (dynamic_cast<const blending::OtBlender*>(blender.get()) == nullptr) {
       throw std::invalid_argument("record_costs: only the hipbot method solves OT problems (got " +
@@ -74,7 +74,7 @@ blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec) {
     blender = std::make_unique<RecordingBlender>(std::move(blender), spec.record_costs_jsonl,
                                                  spec.solver);
   }
-  return blending::run_episode(world, bank, *blender, spec.episode);
+  return blending::run_episode(world, bank, evaluator, *blender, spec.episode);
 }
 
 std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m) {

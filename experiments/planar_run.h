@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "blending/episode.h"
+#include "blending/planar_episode.h"
 
 namespace hipbot::experiments {
 

@@ -1,27 +1,20 @@
-// Planning-step benchmarks in the planar maze (20 obstacles: 24 experts), one thread.
+// Planning-step benchmarks, one thread: the planar maze (20 obstacles: 24 experts) and the Panda.
 #include <benchmark/benchmark.h>
 
 #include "blending/blenders.h"
 #include "blending/panda_rollout.h"
-#include "solvers/solver_registry.h"
+#include "blending/rollout_evaluator.h"
 
 namespace {
 
 using namespace hipbot;
 
-void plan_step(benchmark::State& state, const char* method, int horizon) {
-  envs::MazeWorldConfig config;
-  config.obstacles = 20;
-  const envs::PlanarWorld world = envs::make_maze_world(config, 3);
-  const blending::PlanarExpertBank bank;
-  blending::RolloutCostParams cost;
-  cost.horizon = horizon;
-  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
-  auto blender = blending::make_blender(method, evaluator, {});
-  const blending::PlanningState s = blending::snapshot(world);
-  Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(evaluator.experts(s), 1);
+void plan_repeatedly(benchmark::State& state, const char* method,
+                     const blending::PlanningProblem& problem) {
+  auto blender = blending::make_blender(method, {});
+  Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(problem.experts(), problem.agents());
   for (auto _ : state) {
-    beta = blender->plan(s, beta);
+    beta = blender->plan(problem, beta);
     benchmark::DoNotOptimize(beta.data());
   }
   state.counters["experts"] = static_cast<double>(beta.rows());
@@ -29,39 +22,44 @@ void plan_step(benchmark::State& state, const char* method, int horizon) {
                                                      benchmark::Counter::kIsRate);
 }
 
-void BM_HipbotPlanMaze20(benchmark::State& state) { plan_step(state, "hipbot", 10); }
+void maze_plan(benchmark::State& state, const char* method, int horizon) {
+  envs::MazeWorldConfig config;
+  config.obstacles = 20;
+  const envs::PlanarWorld world = envs::make_maze_world(config, 3);
+  const blending::PlanarExpertBank bank;
+  blending::RolloutCostParams cost;
+  cost.horizon = horizon;
+  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
+  const blending::PlanningState s = blending::snapshot(world);
+  plan_repeatedly(state, method, blending::PlanarPlanningProblem(evaluator, s));
+}
+
+void BM_HipbotPlanMaze20(benchmark::State& state) { maze_plan(state, "hipbot", 10); }
 BENCHMARK(BM_HipbotPlanMaze20)->Unit(benchmark::kMicrosecond);
 
-void BM_HipbiPlanMaze20(benchmark::State& state) { plan_step(state, "hipbi", 50); }
+void BM_HipbiPlanMaze20(benchmark::State& state) { maze_plan(state, "hipbi", 50); }
 BENCHMARK(BM_HipbiPlanMaze20)->Unit(benchmark::kMillisecond);
 
-// The Panda box-to-box world with 3 constant-velocity obstacles: the cost matrix of the 8 + 4
-// experts at h = 10 (12 rollouts), then the UOT plan on it; one thread. Issue target: >= 500 Hz.
-void BM_HipbotPlanPanda3(benchmark::State& state) {
+// The Panda box-to-box world with 3 constant-velocity obstacles, the 8 + 4 experts, one thread.
+// HiPBOT: the cost matrix at h = 10 (12 rollouts), then the UOT plan (issue target >= 500 Hz;
+// paper 6.4 Hz). HiPBI: CEM, 30 x 3 blended rollouts at h = 50 (paper 3.5 s per plan).
+void panda_plan(benchmark::State& state, const char* method, int horizon) {
   envs::PandaWorldConfig config;
   config.obstacles = 3;
   config.motion = envs::ObstacleMotion::kConstantVelocity;
   const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, 3);
   const blending::PandaExpertBank bank;
   blending::PandaCostParams cost;
-  cost.horizon = static_cast<int>(state.range(0));
+  cost.horizon = horizon;
   const blending::PandaRolloutEvaluator evaluator(bank, cost);
-  solvers::OtProblem problem;
-  problem.reg = 3.0;
-  problem.reg_m_a = problem.reg_m_b = 1.0;
-  problem.a = Eigen::VectorXd::Ones(blending::kPandaExperts);
-  problem.b = Eigen::VectorXd::Ones(1);
-  double total = 0.0;
-  for (auto _ : state) {
-    problem.C = evaluator.cost_matrix(world);
-    const solvers::OtResult plan = solvers::SolverRegistry::instance().solve("sinkhorn_unbalanced", problem);
-    total += plan.plan.sum();
-    benchmark::DoNotOptimize(total);
-  }
-  state.counters["plans_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  plan_repeatedly(state, method, blending::PandaPlanningProblem(evaluator, world));
 }
-BENCHMARK(BM_HipbotPlanPanda3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_HipbotPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbot", 10); }
+BENCHMARK(BM_HipbotPlanPanda3)->Unit(benchmark::kMillisecond);
+
+void BM_HipbiPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbi", 50); }
+BENCHMARK(BM_HipbiPlanPanda3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "blending/episode.h"
+#include "blending/planar_episode.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::blending {
@@ -28,8 +28,8 @@ EpisodeResult run(const std::string& method, std::uint64_t seed, int horizon,
   BoxSetup s(envs::make_box_world({}, seed), horizon);
   BlenderOptions blender_options;
   blender_options.seed = seed;
-  auto blender = make_blender(method, s.evaluator, blender_options);
-  return run_episode(s.world, s.bank, *blender, options);
+  auto blender = make_blender(method, blender_options);
+  return run_episode(s.world, s.bank, s.evaluator, *blender, options);
 }
 
 TEST(ClosedLoop, BoxRmpflowStopsInFrontAndHipbotGoesAround) {
@@ -68,10 +68,10 @@ TEST(ClosedLoop, PointMassCemReproducesTheFixedBetaRolloutCost) {
   options.iterations = 2;
   options.initial_spread = 0.0;
   options.spread_floor = 0.0;
-  CemBlender cem(s.evaluator, options);
+  CemBlender cem(options);
   const PlanningState state = snapshot(s.world);
   const int n = s.evaluator.experts(state);
-  const Eigen::MatrixXd beta = cem.plan(state, Eigen::MatrixXd::Ones(n, 1));
+  const Eigen::MatrixXd beta = cem.plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
   EXPECT_LT((beta - Eigen::MatrixXd::Constant(n, 1, 1.0 / n)).cwiseAbs().maxCoeff(), 1e-15);
   // Scaling an agent's temperatures leaves the action unchanged: 1/n everywhere is RMPflow.
   const double fixed = s.evaluator.blended_cost(state, Eigen::MatrixXd::Ones(n, 1));
@@ -165,17 +165,17 @@ TEST(ClosedLoop, BlackboxBlenderImprovesOnItsStart) {
     SCOPED_TRACE(algorithm);
     BlenderOptions options;
     options.blackbox_algorithm = algorithm;
-    auto blender = make_blender("nlopt_blackbox", s.evaluator, options);
+    auto blender = make_blender("nlopt_blackbox", options);
     const Eigen::MatrixXd start = Eigen::MatrixXd::Ones(n, 1);
-    const Eigen::MatrixXd beta = blender->plan(state, start);
+    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), start);
     EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kOk) << blender->last_report().message;
     EXPECT_LE(s.evaluator.blended_cost(state, beta), s.evaluator.blended_cost(state, start));
     EXPECT_TRUE((beta.array() > 0.0).all() && (beta.array() <= 1.0).all());
-    EXPECT_EQ(blender->plan(state, start), beta);
+    EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), start), beta);
   }
   BlenderOptions bad;
   bad.blackbox_algorithm = "simplex";
-  EXPECT_THROW(make_blender("nlopt_blackbox", s.evaluator, bad), std::invalid_argument);
+  EXPECT_THROW(make_blender("nlopt_blackbox", bad), std::invalid_argument);
 }
 
 // A planning budget far below one rollout: every planning blender says its plan was cut short
@@ -188,8 +188,8 @@ TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
     SCOPED_TRACE(method);
     BlenderOptions options;
     options.time_limit_s = 1e-7;
-    auto blender = make_blender(method, s.evaluator, options);
-    const Eigen::MatrixXd beta = blender->plan(state, Eigen::MatrixXd::Ones(n, 1));
+    auto blender = make_blender(method, options);
+    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
     EXPECT_NE(blender->last_report().outcome, PlanOutcome::kOk);
     EXPECT_NE(blender->last_report().message.find("time_limit"), std::string::npos)
         << blender->last_report().message;
@@ -198,10 +198,10 @@ TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
   }
   BlenderOptions hurried;
   hurried.time_limit_s = 1e-7;
-  auto blender = make_blender("hipbi", s.evaluator, hurried);
+  auto blender = make_blender("hipbi", hurried);
   EpisodeOptions episode;
   s.world = envs::make_box_world({}, 7);
-  const EpisodeMetrics m = run_episode(s.world, s.bank, *blender, episode).metrics;
+  const EpisodeMetrics m = run_episode(s.world, s.bank, s.evaluator, *blender, episode).metrics;
   EXPECT_EQ(m.plans_limited + m.plan_fallbacks, m.plans);
 }
 
@@ -229,10 +229,10 @@ TEST(ClosedLoop, AnAllZeroPlanKeepsTheTemperaturesInForce) {
   BoxSetup s(envs::make_box_world({}, 7), 10);
   BlenderOptions options;
   options.solver = "test_zero_plan";
-  auto blender = make_blender("hipbot", s.evaluator, options);
+  auto blender = make_blender("hipbot", options);
   const PlanningState state = snapshot(s.world);
   const Eigen::MatrixXd current = Eigen::MatrixXd::Constant(s.evaluator.experts(state), 1, 0.5);
-  EXPECT_EQ(blender->plan(state, current), current);
+  EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), current), current);
   EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kFellBack);
   EXPECT_NE(blender->last_report().message.find("no temperature above zero"), std::string::npos);
 }
@@ -240,7 +240,7 @@ TEST(ClosedLoop, AnAllZeroPlanKeepsTheTemperaturesInForce) {
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
   BoxSetup s(envs::make_box_world({}, 1), 10);
   try {
-    make_blender("hipbo", s.evaluator, {});
+    make_blender("hipbo", {});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()).rfind("method: unknown blender 'hipbo'", 0), 0u) << e.what();

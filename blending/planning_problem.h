@@ -1,0 +1,23 @@
+#pragma once
+// What a blender sees of one planning instant, whatever the world: n experts x m agents, the
+// rollout cost matrix C (paper eq. cost_matrix) and the cost of one rollout of a blend. Each
+// world implements it over a snapshot of its state (PlanarPlanningProblem in
+// rollout_evaluator.h, PandaPlanningProblem in panda_rollout.h), so every blender plans in every
+// world.
+
+#include <Eigen/Core>
+
+namespace hipbot::blending {
+
+class PlanningProblem {
+ public:
+  virtual ~PlanningProblem() = default;
+  virtual int experts() const = 0;
+  virtual int agents() const = 0;
+  // n x m. `current_beta` (n x m) is the blend in force; rollout policies that perturb it use it.
+  virtual Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const = 0;
+  // Cost of one rollout of the policy blended with beta (n x m), scored like cost_matrix.
+  virtual double blended_cost(const Eigen::MatrixXd& beta) const = 0;
+};
+
+}  // namespace hipbot::blending
