@@ -137,18 +137,18 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
     }
     case static_cast<int>(PandaExpert::kBoxWalls): {
       for (size_t s = 0; s < spheres.size(); ++s) {
-        for (const envs::AxisBox& wall : scene.walls) {
-          const double radius = model.spheres[s].radius;
-          if (envs::signed_distance(wall, spheres[s].position, params_.collision_cutoff + radius) - radius >
-              params_.collision_cutoff) {
-            continue;
+        const double reach = params_.collision_cutoff + model.spheres[s].radius;
+        for (const envs::OpenBox& box : scene.boxes) {
+          if (envs::signed_distance(box.bounds, spheres[s].position, reach) > reach) continue;
+          for (const envs::AxisBox& wall : box.walls) {
+            if (envs::signed_distance(wall, spheres[s].position, reach) > reach) continue;
+            Eigen::Vector3d n;
+            const double distance = envs::signed_distance(wall, spheres[s].position, n) - model.spheres[s].radius;
+            // A flat face: no curvature (edges and corners are treated as faces; the walls'
+            // metric only needs the right sign of the approach).
+            add_collision(distance_state(distance, n, spheres[s], qd, Eigen::Vector3d::Zero(), 0.0, unit),
+                          params_.collision, rmp);
           }
-          Eigen::Vector3d n;
-          const double distance = envs::signed_distance(wall, spheres[s].position, n) - radius;
-          // A flat face: no curvature (edges and corners are treated as faces; the walls' metric
-          // only needs the right sign of the approach).
-          add_collision(distance_state(distance, n, spheres[s], qd, Eigen::Vector3d::Zero(), 0.0, unit),
-                        params_.collision, rmp);
         }
       }
       return rmp;
@@ -188,7 +188,7 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
 }
 
 PandaScene scene_of(const envs::PandaWorld& world) {
-  return PandaScene{world.target(), world.obstacles(), world.walls(), 0.0};
+  return PandaScene{world.target(), world.obstacles(), world.boxes(), 0.0};
 }
 
 PandaVector PandaExpertBank::action(const Eigen::VectorXd& beta, const PandaKinematics& kinematics,

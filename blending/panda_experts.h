@@ -28,11 +28,11 @@
 namespace hipbot::blending {
 
 // What the experts see of a world (envs/panda_world.h): the TCP target, the sphere obstacles
-// (with their velocities), the box walls and the floor.
+// (with their velocities), the open boxes and the floor.
 struct PandaScene {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   std::vector<envs::SphereObstacle> obstacles;
-  std::vector<envs::AxisBox> walls;
+  std::vector<envs::OpenBox> boxes;
   double floor_z = 0.0;
 };
 PandaScene scene_of(const envs::PandaWorld& world);

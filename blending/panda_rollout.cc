@@ -6,7 +6,7 @@
 namespace hipbot::blending {
 
 double PandaRolloutEvaluator::clearance(const envs::PandaKinematics& kinematics, const PandaScene& scene) {
-  return envs::robot_clearance(kinematics, scene.walls, scene.obstacles, scene.floor_z);
+  return envs::robot_clearance(kinematics, scene.boxes, scene.obstacles, scene.floor_z);
 }
 
 double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const {

@@ -31,6 +31,17 @@ double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, double beyo
   return excess.cwiseMax(0.0).norm();
 }
 
+OpenBox open_box(const AxisBox& bounds, double t) {
+  const Eigen::Vector3d& low = bounds.lower;
+  const Eigen::Vector3d& high = bounds.upper;
+  return OpenBox{bounds,
+                 {AxisBox{low, Eigen::Vector3d(high.x(), high.y(), low.z() + t)},
+                  AxisBox{low, Eigen::Vector3d(low.x() + t, high.y(), high.z())},
+                  AxisBox{Eigen::Vector3d(high.x() - t, low.y(), low.z()), high},
+                  AxisBox{low, Eigen::Vector3d(high.x(), low.y() + t, high.z())},
+                  AxisBox{Eigen::Vector3d(low.x(), high.y() - t, low.z()), high}}};
+}
+
 PandaWorld::PandaWorld(PandaModel model, PandaWorldConfig config)
     : config_(std::move(config)), kinematics_(std::move(model)) {
   q_ = kinematics_.model().ready;
@@ -38,9 +49,9 @@ PandaWorld::PandaWorld(PandaModel model, PandaWorldConfig config)
   kinematics_.evaluate(q_, qd_);
 }
 
-void PandaWorld::set_scene(std::vector<AxisBox> walls, std::vector<SphereObstacle> obstacles,
+void PandaWorld::set_scene(std::vector<OpenBox> boxes, std::vector<SphereObstacle> obstacles,
                            const Eigen::Vector3d& target) {
-  walls_ = std::move(walls);
+  boxes_ = std::move(boxes);
   obstacles_ = std::move(obstacles);
   target_ = target;
 }
@@ -79,9 +90,9 @@ void PandaWorld::step(const PandaVector& qdd) {
   kinematics_.evaluate(q_, qd_);
 }
 
-bool PandaWorld::in_collision() const { return robot_clearance(kinematics_, walls_, obstacles_, 0.0) < 0.0; }
+bool PandaWorld::in_collision() const { return robot_clearance(kinematics_, boxes_, obstacles_, 0.0) < 0.0; }
 
-double robot_clearance(const PandaKinematics& kinematics, const std::vector<AxisBox>& walls,
+double robot_clearance(const PandaKinematics& kinematics, const std::vector<OpenBox>& boxes,
                        const std::vector<SphereObstacle>& obstacles, double floor_z) {
   const PandaModel& m = kinematics.model();
   const auto& spheres = kinematics.spheres();
@@ -91,7 +102,11 @@ double robot_clearance(const PandaKinematics& kinematics, const std::vector<Axis
     const Eigen::Vector3d& p = spheres[s].position;
     const double r = m.spheres[s].radius;
     smallest = std::min(smallest, p.z() - r - floor_z);
-    for (const AxisBox& wall : walls) smallest = std::min(smallest, signed_distance(wall, p, smallest + r) - r);
+    for (const OpenBox& box : boxes) {
+      // The distance to the outer faces bounds the distance to every wall from below.
+      if (signed_distance(box.bounds, p, smallest + r) - r >= smallest) continue;
+      for (const AxisBox& wall : box.walls) smallest = std::min(smallest, signed_distance(wall, p, smallest + r) - r);
+    }
     for (const SphereObstacle& o : obstacles) smallest = std::min(smallest, (p - o.centre).norm() - r - o.radius);
   }
   for (const auto& [a, b] : m.self_collision_spheres) {
@@ -126,16 +141,12 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
   const double wall = 0.01;
   const Eigen::Vector3d size = config.box_size;
   std::vector<Eigen::Vector3d> rims;
-  std::vector<AxisBox> walls;
+  std::vector<OpenBox> boxes;
   for (const double x : {0.35, 0.6}) {
     for (const double y : {-0.3, 0.3}) {
       const Eigen::Vector3d low(x - size.x() / 2, y - size.y() / 2, 0.0);
       const Eigen::Vector3d high(x + size.x() / 2, y + size.y() / 2, size.z());
-      walls.push_back({low, Eigen::Vector3d(high.x(), high.y(), wall)});                 // bottom
-      walls.push_back({low, Eigen::Vector3d(low.x() + wall, high.y(), high.z())});      // -x side
-      walls.push_back({Eigen::Vector3d(high.x() - wall, low.y(), 0.0), high});          // +x side
-      walls.push_back({low, Eigen::Vector3d(high.x(), low.y() + wall, high.z())});      // -y side
-      walls.push_back({Eigen::Vector3d(low.x(), high.y() - wall, 0.0), high});          // +y side
+      boxes.push_back(open_box({low, high}, wall));
       rims.emplace_back(x, y, size.z() + config.height_above_box);
     }
   }
@@ -145,7 +156,7 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
   while (target_box == start_box) target_box = pick(rng);
   const Eigen::Vector3d start = rims[start_box], target = rims[target_box];
   // The start configuration first: obstacles must not begin inside the arm.
-  world.set_scene(walls, {}, target);
+  world.set_scene(boxes, {}, target);
   const PandaVector q_start = tcp_inverse_kinematics(world.kinematics(), model.ready, start);
   world.set_state(q_start, PandaVector::Zero());
   // Obstacles around the segment between start and target, above the boxes, redrawn (up to 100
@@ -175,7 +186,7 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
     }
     obstacles.push_back(o);
   }
-  world.set_scene(std::move(walls), std::move(obstacles), target);
+  world.set_scene(std::move(boxes), std::move(obstacles), target);
   return world;
 }
 

@@ -11,6 +11,7 @@
 // self-collision pair of the data file overlapping.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -24,6 +25,13 @@ struct AxisBox {  // axis-aligned, world frame
   Eigen::Vector3d lower = Eigen::Vector3d::Zero();
   Eigen::Vector3d upper = Eigen::Vector3d::Zero();
 };
+
+// An open-topped box standing on the floor: a bottom and four side walls inside `bounds`.
+struct OpenBox {
+  AxisBox bounds;                // outer faces; no wall reaches outside it
+  std::array<AxisBox, 5> walls;  // bottom, -x side, +x side, -y side, +y side
+};
+OpenBox open_box(const AxisBox& bounds, double wall_thickness);
 
 struct SphereObstacle {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -40,9 +48,9 @@ double signed_distance(const AxisBox& box, const Eigen::Vector3d& p,
                        double beyond = std::numeric_limits<double>::infinity());
 
 // The smallest distance of the robot's spheres (the base's excepted) to the floor at floor_z,
-// the walls, the obstacles and, through the self-collision pairs, to the robot itself, at the
-// state `kinematics` was last evaluated at (m; negative when something overlaps).
-double robot_clearance(const PandaKinematics& kinematics, const std::vector<AxisBox>& walls,
+// the boxes' walls, the obstacles and, through the self-collision pairs, to the robot itself, at
+// the state `kinematics` was last evaluated at (m; negative when something overlaps).
+double robot_clearance(const PandaKinematics& kinematics, const std::vector<OpenBox>& boxes,
                        const std::vector<SphereObstacle>& obstacles, double floor_z);
 
 // One dt of the joint-space double integrator: qdd clamped to qdd_max, qd to qd_max, q to the
@@ -75,7 +83,7 @@ class PandaWorld {
   const PandaVector& q() const { return q_; }
   const PandaVector& qd() const { return qd_; }
   const Eigen::Vector3d& target() const { return target_; }
-  const std::vector<AxisBox>& walls() const { return walls_; }
+  const std::vector<OpenBox>& boxes() const { return boxes_; }
   const std::vector<SphereObstacle>& obstacles() const { return obstacles_; }
   int steps() const { return steps_; }
 
@@ -87,7 +95,7 @@ class PandaWorld {
   bool out_of_steps() const { return steps_ >= config_.max_steps; }
 
   // Scene set-up (make_panda_box_world does it from a seed).
-  void set_scene(std::vector<AxisBox> walls, std::vector<SphereObstacle> obstacles,
+  void set_scene(std::vector<OpenBox> boxes, std::vector<SphereObstacle> obstacles,
                  const Eigen::Vector3d& target);
   void set_state(const PandaVector& q, const PandaVector& qd);
 
@@ -96,7 +104,7 @@ class PandaWorld {
   PandaKinematics kinematics_;
   PandaVector q_, qd_;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
-  std::vector<AxisBox> walls_;
+  std::vector<OpenBox> boxes_;
   std::vector<SphereObstacle> obstacles_;
   int steps_ = 0;
 };
@@ -108,7 +116,7 @@ PandaVector tcp_inverse_kinematics(const PandaKinematics& kinematics, const Pand
                                    const Eigen::Vector3d& target, int iterations = 200,
                                    double damping = 0.05);
 
-// The four open boxes (walls) at (0.35 | 0.6, -0.3 | 0.3), start above one and target above
+// The four open boxes at (0.35 | 0.6, -0.3 | 0.3), start above one and target above
 // another (both chosen by the seed), obstacles placed around the segment between them.
 PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig& config,
                                 std::uint64_t seed);

@@ -4,7 +4,7 @@ hipbot_module(experiments
     solve_json.cc
     solver_comparison.cc
     agreement.cc
-    planar_run.cc
+    episode_run.cc
     run_config.cc
     sweep.cc
   PUBLIC_DEPS hipbot::solvers hipbot::blending

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/agreement.h"
-#include "experiments/planar_run.h"
+#include "experiments/episode_run.h"
 #include "experiments/run_config.h"
 #include "experiments/sweep.h"
 #include "experiments/solve_json.h"
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "Every solver on a fixed set of seeded problems");
   compare->add_option("--seed", seed, "seed of the random problems");
 
-  hipbot::experiments::PlanarRunSpec run_spec;
+  hipbot::experiments::RunSpec run_spec;
   // `run --config FILE` sets the defaults that the other options of `run` then override, so the
   // file is read before the command line is parsed.
   std::string config_file;
@@ -123,10 +123,11 @@ int main(int argc, char** argv) {
   std::string mode(hipbot::blending::to_string(run_spec.episode.mode));
   double latency_ms = -1.0;
   double planner_limit_ms = -1.0;
-  auto* run = app.add_subcommand("run", "One episode in a planar world");
-  run->add_option("--env", run_spec.env, "box or maze")->check(CLI::IsMember({"box", "maze"}));
+  int obstacles = -1;
+  auto* run = app.add_subcommand("run", "One episode in a planar world or the Panda world");
+  run->add_option("--env", run_spec.env, "box, maze or panda")->check(CLI::IsMember({"box", "maze", "panda"}));
   run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
-  run->add_option("--obstacles", run_spec.maze.obstacles, "maze: number of obstacles")->check(CLI::Range(0, 200));
+  run->add_option("--obstacles", obstacles, "maze, panda: number of obstacles")->check(CLI::Range(0, 200));
   run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);
   run->add_option("--obstacle-accel", run_spec.obstacle_accel, "px/s^2 Brownian acceleration (maze)")->check(CLI::NonNegativeNumber);
   run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi, nlopt_blackbox");
@@ -194,16 +195,13 @@ int main(int argc, char** argv) {
       run_spec.episode.latency.kind = hipbot::blending::LatencyModel::Kind::kFixed;
       run_spec.episode.latency.fixed_s = latency_ms * 1e-3;
     }
-    run_spec.episode.record_trajectory = !run_spec.trajectory_csv.empty();
+    if (obstacles >= 0) (run_spec.env == "panda" ? run_spec.panda.obstacles : run_spec.maze.obstacles) = obstacles;
     try {
-      const auto result = hipbot::experiments::run_planar_episode(run_spec);
-      if (!run_spec.trajectory_csv.empty()) {
-        hipbot::experiments::write_trajectory_csv(result, run_spec.trajectory_csv);
-      }
+      const hipbot::blending::EpisodeMetrics metrics = hipbot::experiments::run_spec_episode(run_spec);
       if (run_json) {
-        std::cout << hipbot::experiments::metrics_json(run_spec, result.metrics) << '\n';
+        std::cout << hipbot::experiments::metrics_json(run_spec, metrics) << '\n';
       } else {
-        hipbot::experiments::print_metrics(run_spec, result.metrics, std::cout);
+        hipbot::experiments::print_metrics(run_spec, metrics, std::cout);
       }
     } catch (const std::invalid_argument& error) {
       std::cerr << error.what() << '\n';

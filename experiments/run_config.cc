@@ -108,11 +108,11 @@ class Section {
   std::set<std::string> read_;
 };
 
-void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec);
+void apply_run_config_node(const YAML::Node& root, RunSpec& spec);
 
 }  // namespace
 
-void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
+void apply_run_config(const std::string& yaml_text, RunSpec& spec) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -130,10 +130,10 @@ void apply_run_config(const std::string& yaml_text, PlanarRunSpec& spec) {
 
 namespace {
 
-void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec) {
-  PlanarRunSpec s = spec;  // all or nothing: spec is untouched when a key is refused
+void apply_run_config_node(const YAML::Node& root, RunSpec& spec) {
+  RunSpec s = spec;  // all or nothing: spec is untouched when a key is refused
   Section top(root, "");
-  top.text("env", s.env, {"box", "maze"});
+  top.text("env", s.env, {"box", "maze", "panda"});
   top.flag("dynamic", s.dynamic);
   top.non_negative("obstacle_speed", s.obstacle_speed);
   top.non_negative("obstacle_accel", s.obstacle_accel);
@@ -169,6 +169,24 @@ void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec) {
   if (s.maze.max_radius < s.maze.min_radius) {
     throw ConfigError("maze.max_radius: must be >= maze.min_radius");
   }
+
+  Section panda = top.child("panda");
+  panda.positive("dt", s.panda.dt);
+  panda.integer("max_steps", s.panda.max_steps, 1, 10'000'000);
+  panda.positive("goal_tolerance", s.panda.goal_tolerance);
+  panda.integer("obstacles", s.panda.obstacles, 0, 50);
+  std::string motion = s.panda_dynamic_motion == envs::ObstacleMotion::kMixed ? "mixed" : "constant_velocity";
+  panda.text("dynamic_motion", motion, {"constant_velocity", "mixed"});
+  s.panda_dynamic_motion =
+      motion == "mixed" ? envs::ObstacleMotion::kMixed : envs::ObstacleMotion::kConstantVelocity;
+  panda.positive("obstacle_radius", s.panda.obstacle_radius);
+  panda.non_negative("obstacle_speed", s.panda.obstacle_speed);
+  Section panda_cost = panda.child("cost");
+  panda_cost.non_negative("goal_weight", s.panda_cost.goal_weight);
+  panda_cost.non_negative("collision_weight", s.panda_cost.collision_weight);
+  panda_cost.positive("collision_length", s.panda_cost.collision_length);
+  panda_cost.finish();
+  panda.finish();
 
   Section experts = top.child("experts");
   experts.positive("length_unit", s.experts.length_unit);
@@ -271,7 +289,7 @@ void apply_run_config_node(const YAML::Node& root, PlanarRunSpec& spec) {
 
 }  // namespace
 
-void apply_run_config_file(const std::string& path, PlanarRunSpec& spec) {
+void apply_run_config_file(const std::string& path, RunSpec& spec) {
   std::ifstream in(path);
   if (!in) throw ConfigError("config: cannot read '" + path + "'");
   std::stringstream text;

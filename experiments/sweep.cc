@@ -144,9 +144,9 @@ void append_row(int fd, const json& row) {
 json episode_row(const Episode& episode) {
   json row{{"key", episode.key}, {"params", episode.params}};
   try {
-    const blending::EpisodeResult result = run_planar_episode(episode.spec);
+    const blending::EpisodeMetrics metrics = run_spec_episode(episode.spec);
     row["status"] = "ok";
-    row["metrics"] = json::parse(metrics_json(episode.spec, result.metrics));
+    row["metrics"] = json::parse(metrics_json(episode.spec, metrics));
   } catch (const std::exception& error) {
     row["status"] = "error";
     row["message"] = error.what();
@@ -155,7 +155,7 @@ json episode_row(const Episode& episode) {
 }
 
 // Blender and solver names are checked before anything runs, not when an episode meets them.
-void check_names(const PlanarRunSpec& spec) {
+void check_names(const RunSpec& spec) {
   const auto blenders = blending::blender_names();
   if (std::find(blenders.begin(), blenders.end(), spec.method) == blenders.end()) {
     std::string known;

@@ -4,7 +4,7 @@
 //
 // Experiment file:
 //   name: quick
-//   base: {<run config keys>}            applied to every episode (experiments/configs/planar_defaults.yaml)
+//   base: {<run config keys>}            applied to every episode (experiments/configs/run_defaults.yaml)
 //   variants: [{<run config keys>}, ...] optional; each episode uses one (default: one empty)
 //   grid: {<dotted key>: [values], ...}  optional; every combination (e.g. cost.horizon: [5, 10])
 //   seeds: {first: 0, count: 10}
@@ -21,14 +21,14 @@
 #include <string>
 #include <vector>
 
-#include "experiments/planar_run.h"
+#include "experiments/episode_run.h"
 
 namespace hipbot::experiments {
 
 struct Episode {
   std::string key;        // canonical JSON of `params`
   nlohmann::json params;  // the run-config overrides of this episode (seed included)
-  PlanarRunSpec spec;
+  RunSpec spec;
 };
 
 struct Experiment {

@@ -31,8 +31,9 @@ TaskRmp collision_avoidance(double x, double xdot, const CollisionAvoidanceParam
   double w = 1e10;
   double grad_w = 0.0;
   if (x > 0.0) {
-    w = 1.0 / std::pow(x, 4);
-    grad_w = -4.0 / std::pow(x, 5);
+    const double x2 = x * x;
+    w = 1.0 / (x2 * x2);
+    grad_w = -4.0 * w / x;
   }
   const double u = p.epsilon + std::min(0.0, xdot) * xdot;
   const double g = w * u;

@@ -14,7 +14,7 @@ matplotlib (run with /usr/bin/python3):
 
 Every point is a share of episodes with its 95 % Wilson interval; the number of episodes per point
 is in the legend. Values of a key that the grid does not vary are taken from the experiment's
-`base`, then from the row's metrics, then from the run-config defaults (planar_defaults.yaml)."""
+`base`, then from the row's metrics, then from the run-config defaults (run_defaults.yaml)."""
 import argparse
 import json
 import math
@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULTS = os.path.join(HERE, "..", "experiments", "configs", "planar_defaults.yaml")
+DEFAULTS = os.path.join(HERE, "..", "experiments", "configs", "run_defaults.yaml")
 
 
 def dotted(mapping, key):

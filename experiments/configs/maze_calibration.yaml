@@ -1,6 +1,6 @@
 # Calibrating the maze's difficulty: static RMPflow success over the number and size of the
 # obstacles, 100 seeds each. The paper's static RMPflow maze success is 73 %; the chosen default
-# (planar_defaults.yaml, maze:) is the setting closest to it (papers/hipbot/REPRODUCTION.md).
+# (run_defaults.yaml, maze:) is the setting closest to it (papers/hipbot/REPRODUCTION.md).
 name: maze_calibration
 base:
   env: maze

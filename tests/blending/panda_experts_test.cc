@@ -26,7 +26,7 @@ PandaScene scene_with_everything() {
   PandaScene scene;
   scene.target = Eigen::Vector3d(0.5, 0.2, 0.3);
   scene.obstacles.push_back({Eigen::Vector3d(0.4, 0.0, 0.4), Eigen::Vector3d(0.0, 0.1, 0.0), 0.06});
-  scene.walls.push_back({Eigen::Vector3d(0.3, -0.3, 0.0), Eigen::Vector3d(0.32, 0.3, 0.15)});
+  scene.boxes.push_back(envs::open_box({Eigen::Vector3d(0.3, -0.3, 0.0), Eigen::Vector3d(0.5, 0.3, 0.15)}, 0.02));
   return scene;
 }
 
@@ -168,7 +168,7 @@ TEST(PandaWorld, StartsAboveABoxAndClampsToTheLimits) {
   config.motion = envs::ObstacleMotion::kConstantVelocity;
   envs::PandaWorld world = envs::make_panda_box_world(model, config, 11);
   EXPECT_EQ(world.obstacles().size(), 3u);
-  EXPECT_EQ(world.walls().size(), 20u);
+  EXPECT_EQ(world.boxes().size(), 4u);
   // The IK start puts the TCP above a box rim, the height the config asks.
   EXPECT_NEAR(world.kinematics().tcp().position.z(), config.box_size.z() + config.height_above_box, 1e-3);
   // Huge accelerations are clamped: one step changes qd by at most dt * qdd_max.

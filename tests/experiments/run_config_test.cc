@@ -9,7 +9,7 @@
 namespace hipbot::experiments {
 namespace {
 
-std::string describe(const PlanarRunSpec& s) {
+std::string describe(const RunSpec& s) {
   // Every field the config can set, printed: equal text means equal specs.
   std::ostringstream o;
   o.precision(17);
@@ -32,18 +32,21 @@ std::string describe(const PlanarRunSpec& s) {
     << s.blender.blackbox_initial_step << s.blender.time_limit_s
     << static_cast<int>(s.episode.mode) << s.episode.replan_every
     << s.episode.real_time_factor << static_cast<int>(s.episode.latency.kind)
-    << s.episode.latency.factor << s.episode.latency.fixed_s;
+    << s.episode.latency.factor << s.episode.latency.fixed_s << s.panda.dt << s.panda.max_steps
+    << s.panda.goal_tolerance << s.panda.obstacles << static_cast<int>(s.panda_dynamic_motion)
+    << s.panda.obstacle_radius << s.panda.obstacle_speed << s.panda_cost.goal_weight
+    << s.panda_cost.collision_weight << s.panda_cost.collision_length;
   return o.str();
 }
 
 TEST(RunConfig, DefaultsFileMatchesTheCode) {
-  PlanarRunSpec from_file;
-  apply_run_config_file(HIPBOT_SOURCE_DIR "/experiments/configs/planar_defaults.yaml", from_file);
-  EXPECT_EQ(describe(from_file), describe(PlanarRunSpec{}));
+  RunSpec from_file;
+  apply_run_config_file(HIPBOT_SOURCE_DIR "/experiments/configs/run_defaults.yaml", from_file);
+  EXPECT_EQ(describe(from_file), describe(RunSpec{}));
 }
 
 TEST(RunConfig, ValuesApply) {
-  PlanarRunSpec spec;
+  RunSpec spec;
   apply_run_config("env: maze\nmaze: {obstacles: 20}\ncost: {horizon: 15, policy: emphasised}\n"
                    "episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}\n", spec);
   EXPECT_EQ(spec.env, "maze");
@@ -77,7 +80,7 @@ TEST(RunConfig, BadFilesNameTheKeyAndChangeNothing) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);
-    PlanarRunSpec spec;
+    RunSpec spec;
     const std::string before = describe(spec);
     try {
       apply_run_config(c.yaml, spec);
@@ -87,7 +90,7 @@ TEST(RunConfig, BadFilesNameTheKeyAndChangeNothing) {
     }
     EXPECT_EQ(describe(spec), before);
   }
-  PlanarRunSpec spec;
+  RunSpec spec;
   EXPECT_THROW(apply_run_config_file("/nonexistent.yaml", spec), ConfigError);
 }
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "experiments/agreement.h"
-#include "experiments/planar_run.h"
+#include "experiments/episode_run.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
 
@@ -53,16 +53,16 @@ namespace {
 // `hipbot run --record-costs` then `hipbot agree`: the recorded problems read back to the same
 // numbers, and two independent exact solvers give the controller the same temperatures.
 TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
-  PlanarRunSpec spec;
+  RunSpec spec;
   spec.env = "maze";
   spec.method = "hipbot";
   spec.seed = 3;
   spec.world.max_steps = 15;
   spec.record_costs_jsonl = ::testing::TempDir() + "/recorded_costs.jsonl";
-  const auto episode = run_planar_episode(spec);
+  const auto episode = run_spec_episode(spec);
   std::ifstream in(spec.record_costs_jsonl);
   const std::vector<SolveRequest> problems = read_problem_lines(in);
-  ASSERT_EQ(static_cast<int>(problems.size()), episode.metrics.plans);
+  ASSERT_EQ(static_cast<int>(problems.size()), episode.plans);
   // The text form is exact: writing a read problem gives the same line.
   EXPECT_EQ(problem_to_json(problems[0].problem, "x"),
             problem_to_json(parse_solve_request(problem_to_json(problems[0].problem, "x")).problem, "x"));
@@ -73,7 +73,7 @@ TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
   ASSERT_EQ(report.solvers.size(), 2u);
   for (const SolverAgreement& row : report.solvers) {
     SCOPED_TRACE(row.solver);
-    EXPECT_EQ(row.problems, episode.metrics.plans);
+    EXPECT_EQ(row.problems, episode.plans);
     EXPECT_EQ(row.converged, row.problems);
     EXPECT_LT(row.max_beta_difference, 1e-8);
   }
@@ -105,11 +105,11 @@ TEST(Agreement, AnUnreadableLineIsNamed) {
 }
 
 TEST(Agreement, RecordingNeedsTheHipbotMethod) {
-  PlanarRunSpec spec;
+  RunSpec spec;
   spec.method = "rmpflow";
   spec.world.max_steps = 5;
   spec.record_costs_jsonl = ::testing::TempDir() + "/never.jsonl";
-  EXPECT_THROW(run_planar_episode(spec), std::invalid_argument);
+  EXPECT_THROW(run_spec_episode(spec), std::invalid_argument);
 }
 
 }  // namespace

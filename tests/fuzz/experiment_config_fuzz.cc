@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)load_experiment(text);
   } catch (const ConfigError&) {
   }
-  PlanarRunSpec spec;
+  RunSpec spec;
   try {
     apply_run_config(text, spec);
   } catch (const ConfigError&) {

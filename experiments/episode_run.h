@@ -1,19 +1,21 @@
 #pragma once
-// `hipbot run`: one episode in a planar world, its metrics as text or as one JSON line.
+// `hipbot run`: one episode in a planar world (box, maze) or the Panda box-to-box world, its
+// metrics as text or as one JSON line.
 
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 
+#include "blending/panda_episode.h"
 #include "blending/planar_episode.h"
 
 namespace hipbot::experiments {
 
 // Everything one episode depends on; `hipbot run` fills it from a YAML config (run_config.h) and
 // then from its command-line options.
-struct PlanarRunSpec {
-  std::string env = "box";  // box | maze
-  bool dynamic = false;
+struct RunSpec {
+  std::string env = "box";  // box | maze | panda
+  bool dynamic = false;      // panda: obstacles move as panda_dynamic_motion says
   double obstacle_speed = 10.0;  // px/s when dynamic (the paper's "10-pixel velocity level")
   double obstacle_accel = 0.0;   // px/s^2 Brownian acceleration when dynamic (maze stress tests)
   std::string method = "hipbot";
@@ -23,7 +25,10 @@ struct PlanarRunSpec {
   envs::BoxWorldConfig box;    // its `world` is replaced by the one above
   envs::MazeWorldConfig maze;  // likewise
   blending::PlanarExpertParams experts;
-  blending::RolloutCostParams cost;
+  blending::RolloutCostParams cost;  // panda: its horizon only
+  envs::PandaWorldConfig panda;      // its motion is set from `dynamic`
+  envs::ObstacleMotion panda_dynamic_motion = envs::ObstacleMotion::kConstantVelocity;
+  blending::PandaCostParams panda_cost;  // its horizon is cost.horizon
   blending::BlenderOptions blender;
   blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written
@@ -32,11 +37,11 @@ struct PlanarRunSpec {
   std::string record_costs_jsonl;
 };
 
-// Throws std::invalid_argument naming the field for unknown env/method/solver.
-blending::EpisodeResult run_planar_episode(const PlanarRunSpec& spec);
+// Runs the episode; writes its trajectory when spec.trajectory_csv is set. Throws
+// std::invalid_argument naming the field for unknown env/method/solver or an unwritable file.
+blending::EpisodeMetrics run_spec_episode(const RunSpec& spec);
 
-std::string metrics_json(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m);
-void print_metrics(const PlanarRunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out);
-void write_trajectory_csv(const blending::EpisodeResult& result, const std::string& path);
+std::string metrics_json(const RunSpec& spec, const blending::EpisodeMetrics& m);
+void print_metrics(const RunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out);
 
 }  // namespace hipbot::experiments

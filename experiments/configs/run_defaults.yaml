@@ -1,8 +1,9 @@
 # Every key of a `hipbot run --config` file, at its default value (the test
 # experiments_test/RunConfig.DefaultsFileMatchesTheCode keeps this file and the code in step).
-# Units: px, s, px/s, px/s^2; experts in internal units of experts.length_unit px.
-env: box                 # box | maze
-dynamic: false           # moving obstacles
+# Units: px, s, px/s, px/s^2 (the Panda's section: m, s, m/s); experts in internal units of
+# experts.length_unit px.
+env: box                 # box | maze | panda
+dynamic: false           # moving obstacles (panda: as panda.dynamic_motion says)
 obstacle_speed: 10.0     # px/s when dynamic (the paper's "10-pixel velocity level")
 obstacle_accel: 0.0      # px/s^2 Brownian acceleration of obstacles when dynamic
 method: hipbot           # a registered blender: rmpflow | hipbot | hipbi | nlopt_blackbox
@@ -33,7 +34,20 @@ maze:                    # the maze world
   start_goal_distance: 300.0
   clear_radius: 40.0     # no obstacle this close to the start or the goal
 
-experts:
+panda:                   # the Panda box-to-box world (envs/panda_world.h); cost.horizon applies
+  dt: 0.01
+  max_steps: 1000
+  goal_tolerance: 0.03   # TCP to target, m
+  obstacles: 3           # sphere obstacles
+  dynamic_motion: constant_velocity  # constant_velocity | mixed (every second one moves)
+  obstacle_radius: 0.05
+  obstacle_speed: 0.1    # m/s when moving (they bounce off the workspace bounds)
+  cost:                  # the Panda's rollout cost (blending/panda_rollout.h)
+    goal_weight: 100.0   # w_g per m of TCP distance
+    collision_weight: 100.0
+    collision_length: 0.02  # l, m
+
+experts:                 # the planar experts
   length_unit: 25.0      # px per internal unit
   goal:                  # RMPflow's GoalAttractorUni
     w_u: 10.0
