@@ -13,7 +13,7 @@ double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen
   envs::PandaKinematics kinematics = world.kinematics();
   PandaScene scene = scene_of(world);
   const envs::PandaModel& m = kinematics.model();
-  const double dt = world.config().dt;
+  const double dt = params_.rollout_dt;
   envs::PandaVector q = world.q(), qd = world.qd();
   double cost = 0.0;
   kinematics.evaluate(q, qd);  // the world's kinematics are at (q, qd) already; kept explicit

@@ -1,7 +1,8 @@
 #pragma once
 // The HiPBOT planner's cost matrix in the Panda world (paper eq. cost_matrix, as in 2D): one
-// rollout of h steps per expert following that expert alone, under the world's prediction model
-// (the clamped joint-space double integrator; obstacles at constant velocity), scored by
+// rollout of h steps of rollout_dt per expert following that expert alone, under the world's
+// prediction model (the clamped joint-space double integrator; obstacles at constant velocity),
+// scored by
 //   C_i = (1/h) sum_t [ w_g |tcp_t - target| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
 // clearance = the smallest distance of the robot's spheres to the floor, the box walls, the
 // obstacles and, as the paper states, to the robot itself (the self-collision pairs).
@@ -17,6 +18,9 @@ namespace hipbot::blending {
 
 struct PandaCostParams {
   int horizon = 10;
+  // s per rollout step: the prediction model's step, coarser than the world's (10 ms), so that
+  // h = 10 steps look 0.5 s ahead, as the planar worlds' h = 10 at their dt of 50 ms do.
+  double rollout_dt = 0.05;
   double goal_weight = 100.0;      // w_g per m (1 per cm)
   double collision_weight = 100.0; // w_c
   double collision_length = 0.02;  // l, m

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace hipbot::envs {
 
@@ -159,24 +161,33 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
   world.set_scene(boxes, {}, target);
   const PandaVector q_start = tcp_inverse_kinematics(world.kinematics(), model.ready, start);
   world.set_state(q_start, PandaVector::Zero());
-  // Obstacles around the segment between start and target, above the boxes, redrawn (up to 100
-  // times) while they would touch the arm at the start, with a 5 cm margin.
+  // Obstacles around the segment between start and target, above the boxes, redrawn while they
+  // would touch the arm at the start (5 cm margin) or come within 10 cm of the target; the
+  // scatter around the segment widens with the attempts, so that a scene always has its count.
   const auto& arm = world.kinematics().spheres();
   auto clear_of_arm = [&](const SphereObstacle& o) {
+    if ((o.centre - target).norm() < o.radius + 0.1) return false;
     for (size_t s = 0; s < arm.size(); ++s) {
       if ((arm[s].position - o.centre).norm() < model.spheres[s].radius + o.radius + 0.05) return false;
     }
     return true;
   };
   std::vector<SphereObstacle> obstacles;
-  std::uniform_real_distribution<double> along(0.25, 0.75), jitter(-0.08, 0.08), unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> along(0.25, 0.75), jitter(-1.0, 1.0), unit(-1.0, 1.0);
+  constexpr int kAttempts = 1000;
   for (int k = 0; k < config.obstacles; ++k) {
     SphereObstacle o;
     o.radius = config.obstacle_radius;
-    for (int attempt = 0; attempt < 100; ++attempt) {
+    int attempt = 0;
+    for (; attempt < kAttempts; ++attempt) {
+      const double scatter = 0.08 * (1.0 + attempt / 100.0);
       o.centre = start + along(rng) * (target - start) +
-                 Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
+                 scatter * Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
       if (clear_of_arm(o)) break;
+    }
+    if (attempt == kAttempts) {
+      throw std::runtime_error("panda world: no place for obstacle " + std::to_string(k) + " of seed " +
+                               std::to_string(seed) + " clear of the arm and the target");
     }
     const bool moving = config.motion == ObstacleMotion::kConstantVelocity ||
                         (config.motion == ObstacleMotion::kMixed && k % 2 == 1);

@@ -63,7 +63,7 @@ enum class ObstacleMotion { kStatic, kConstantVelocity, kMixed };
 
 struct PandaWorldConfig {
   double dt = 0.01;                // s
-  int max_steps = 1000;            // 10 s
+  int max_steps = 2000;            // 20 s
   double goal_tolerance = 0.03;    // m, TCP to target
   int obstacles = 3;
   ObstacleMotion motion = ObstacleMotion::kStatic;
@@ -117,7 +117,8 @@ PandaVector tcp_inverse_kinematics(const PandaKinematics& kinematics, const Pand
                                    double damping = 0.05);
 
 // The four open boxes at (0.35 | 0.6, -0.3 | 0.3), start above one and target above
-// another (both chosen by the seed), obstacles placed around the segment between them.
+// another (both chosen by the seed), obstacles placed around the segment between them, clear of
+// the start arm and of the target (throws std::runtime_error if a scene cannot be placed).
 PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig& config,
                                 std::uint64_t seed);
 

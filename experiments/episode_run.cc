@@ -130,7 +130,7 @@ blending::EpisodeMetrics run_panda(const RunSpec& spec, blending::Blender& blend
   envs::PandaWorldConfig config = spec.panda;
   config.motion = spec.dynamic ? spec.panda_dynamic_motion : envs::ObstacleMotion::kStatic;
   const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, spec.seed);
-  const blending::PandaExpertBank bank;
+  const blending::PandaExpertBank bank(spec.panda_experts);
   blending::PandaCostParams cost = spec.panda_cost;
   cost.horizon = spec.cost.horizon;
   const blending::PandaRolloutEvaluator evaluator(bank, cost);

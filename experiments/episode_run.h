@@ -29,6 +29,7 @@ struct RunSpec {
   envs::PandaWorldConfig panda;      // its motion is set from `dynamic`
   envs::ObstacleMotion panda_dynamic_motion = envs::ObstacleMotion::kConstantVelocity;
   blending::PandaCostParams panda_cost;  // its horizon is cost.horizon
+  blending::PandaExpertParams panda_experts;
   blending::BlenderOptions blender;
   blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written

@@ -185,7 +185,23 @@ void apply_run_config_node(const YAML::Node& root, RunSpec& spec) {
   panda_cost.non_negative("goal_weight", s.panda_cost.goal_weight);
   panda_cost.non_negative("collision_weight", s.panda_cost.collision_weight);
   panda_cost.positive("collision_length", s.panda_cost.collision_length);
+  panda_cost.positive("rollout_dt", s.panda_cost.rollout_dt);
   panda_cost.finish();
+  Section panda_experts = panda.child("experts");
+  Section panda_goal = panda_experts.child("goal");
+  panda_goal.non_negative("gain", s.panda_experts.goal.gain);
+  panda_goal.positive("w_u", s.panda_experts.goal.w_u);
+  panda_goal.finish();
+  Section panda_collision = panda_experts.child("collision");
+  panda_collision.positive("epsilon", s.panda_experts.collision.epsilon);
+  panda_collision.non_negative("alpha", s.panda_experts.collision.alpha);
+  panda_collision.non_negative("eta", s.panda_experts.collision.eta);
+  panda_collision.finish();
+  Section panda_curl = panda_experts.child("curl");
+  panda_curl.non_negative("gain", s.panda_experts.curl.gain);
+  panda_curl.finish();
+  panda_experts.positive("collision_cutoff", s.panda_experts.collision_cutoff);
+  panda_experts.finish();
   panda.finish();
 
   Section experts = top.child("experts");

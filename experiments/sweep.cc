@@ -481,6 +481,7 @@ std::string report_markdown(const std::vector<json>& rows) {
   struct Group {
     std::string label;
     int episodes = 0, failed = 0, success = 0, safe = 0;
+    bool metres = false;  // Panda rows: distances in m, else px
     std::vector<double> d2g, steps, hz;
   };
   std::map<std::string, Group> groups;
@@ -503,10 +504,14 @@ std::string report_markdown(const std::vector<json>& rows) {
     g.success += m.at("success").get<bool>();
     g.safe += m.at("safe").get<bool>();
     g.d2g.push_back(m.at("d2g").get<double>());
+    g.metres |= m.value("env", "") == "panda";
     g.steps.push_back(m.at("steps").get<double>());
-    if (m.at("planning_hz").get<double>() > 0) g.hz.push_back(m.at("planning_hz").get<double>());
+    // RMPflow's fixed blend costs nothing: its "rate" would only measure the loop.
+    if (m.at("planning_hz").get<double>() > 0 && m.value("method", "") != "rmpflow") {
+      g.hz.push_back(m.at("planning_hz").get<double>());
+    }
   }
-  auto mean_std = [](const std::vector<double>& x) {
+  auto mean_std = [](const std::vector<double>& x, const char* format = "%.1f +- %.1f") {
     if (x.empty()) return std::string("-");
     double mean = 0.0;
     for (double v : x) mean += v;
@@ -515,11 +520,11 @@ std::string report_markdown(const std::vector<json>& rows) {
     for (double v : x) var += (v - mean) * (v - mean);
     const double sd = x.size() > 1 ? std::sqrt(var / (x.size() - 1)) : 0.0;
     char text[64];
-    std::snprintf(text, sizeof text, "%.1f +- %.1f", mean, sd);
+    std::snprintf(text, sizeof text, format, mean, sd);
     return std::string(text);
   };
   std::ostringstream out;
-  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G [px] | TS [steps] | planning [Hz] | failed |\n"
+  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G | TS [steps] | planning [Hz] | failed |\n"
       << "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& id : order) {
     const Group& g = groups.at(id);
@@ -535,7 +540,7 @@ std::string report_markdown(const std::vector<json>& rows) {
       std::snprintf(hz, sizeof hz, "%.0f", mean / g.hz.size());
     }
     out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
-        << mean_std(g.d2g) << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
+        << mean_std(g.d2g, g.metres ? "%.3f +- %.3f m" : "%.1f +- %.1f px") << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
   }
   out << "\nSUC and SAFE over the episodes that ran; D2G and TS: mean +- sample standard deviation; "
          "planning: mean rate over episodes that planned.\n";

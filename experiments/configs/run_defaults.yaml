@@ -36,7 +36,7 @@ maze:                    # the maze world
 
 panda:                   # the Panda box-to-box world (envs/panda_world.h); cost.horizon applies
   dt: 0.01
-  max_steps: 1000
+  max_steps: 2000
   goal_tolerance: 0.03   # TCP to target, m
   obstacles: 3           # sphere obstacles
   dynamic_motion: constant_velocity  # constant_velocity | mixed (every second one moves)
@@ -46,6 +46,7 @@ panda:                   # the Panda box-to-box world (envs/panda_world.h); cost
     goal_weight: 100.0   # w_g per m of TCP distance
     collision_weight: 100.0
     collision_length: 0.02  # l, m
+    rollout_dt: 0.05     # s per rollout step (h = 10 looks 0.5 s ahead)
 
 experts:                 # the planar experts
   length_unit: 25.0      # px per internal unit

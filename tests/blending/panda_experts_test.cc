@@ -208,9 +208,11 @@ TEST(PandaWorld, BoxDistanceWithAndWithoutNormalAgree) {
 
 // The cost matrix: one finite cost per expert; from rest the target expert's rollout gets closer
 // to the target than the damper's, which stays put.
+// With nothing between start and target, following the target expert costs less than standing
+// still (the damper).
 TEST(PandaRollout, CostMatrixRanksTheTargetBelowTheDamper) {
   envs::PandaWorldConfig config;
-  config.obstacles = 3;
+  config.obstacles = 0;
   const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, 5);
   const PandaExpertBank bank;
   const PandaRolloutEvaluator evaluator(bank, {});

@@ -35,7 +35,10 @@ std::string describe(const RunSpec& s) {
     << s.episode.latency.factor << s.episode.latency.fixed_s << s.panda.dt << s.panda.max_steps
     << s.panda.goal_tolerance << s.panda.obstacles << static_cast<int>(s.panda_dynamic_motion)
     << s.panda.obstacle_radius << s.panda.obstacle_speed << s.panda_cost.goal_weight
-    << s.panda_cost.collision_weight << s.panda_cost.collision_length;
+    << s.panda_cost.collision_weight << s.panda_cost.collision_length << s.panda_cost.rollout_dt
+    << s.panda_experts.goal.gain << s.panda_experts.goal.w_u << s.panda_experts.collision.epsilon
+    << s.panda_experts.collision.alpha << s.panda_experts.collision.eta << s.panda_experts.curl.gain
+    << s.panda_experts.collision_cutoff;
   return o.str();
 }
 

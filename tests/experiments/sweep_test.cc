@@ -169,7 +169,7 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
   rows.push_back(json{{"key", "4"}, {"params", {{"method", "hipbot"}, {"seed", 4}}}, {"status", "error"}, {"message", "boom"}});
   const std::string table = report_markdown(rows);
   // 3 episodes ran, 1 failed: SUC 1/3, SAFE 2/3; D2G 20 +- 10 (sample std), TS 300 +- 200, 2000 Hz.
-  EXPECT_NE(table.find("| method=hipbot | 4 | 33 | 67 | 20.0 +- 10.0 | 300.0 +- 200.0 | 2000 | 1 |"),
+  EXPECT_NE(table.find("| method=hipbot | 4 | 33 | 67 | 20.0 +- 10.0 px | 300.0 +- 200.0 | 2000 | 1 |"),
             std::string::npos)
       << table;
 }
