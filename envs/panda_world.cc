@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "envs/joint_integrator.h"
+
 namespace hipbot::envs {
 
 double signed_distance(const AxisBox& box, const Eigen::Vector3d& p, Eigen::Vector3d& normal) {
@@ -66,14 +68,7 @@ void PandaWorld::set_state(const PandaVector& q, const PandaVector& qd) {
 
 void integrate_joints(const PandaModel& m, double dt, const PandaVector& qdd, PandaVector& q,
                       PandaVector& qd) {
-  const PandaVector a = qdd.cwiseMax(-m.qdd_max).cwiseMin(m.qdd_max);
-  qd = (qd + dt * a).cwiseMax(-m.qd_max).cwiseMin(m.qd_max);
-  const PandaVector next = q + dt * qd;
-  for (int k = 0; k < kPandaDof; ++k) {
-    // At a joint limit the joint stops there (the velocity into the limit is lost).
-    if (next[k] < m.q_min[k] || next[k] > m.q_max[k]) qd[k] = 0.0;
-  }
-  q = next.cwiseMax(m.q_min).cwiseMin(m.q_max);
+  integrate_limited(dt, qdd, m.q_min, m.q_max, m.qd_max, m.qdd_max, q, qd);
 }
 
 void PandaWorld::step(const PandaVector& qdd) {

@@ -66,7 +66,7 @@ endif()
 hipbot_test(experts_test experts/rmp_test.cc experts/stability_test.cc)
 target_link_libraries(experts_test PRIVATE hipbot::experts)
 
-hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc)
+hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc envs/dual_arm_test.cc)
 target_link_libraries(envs_test PRIVATE hipbot::envs)
 
 hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test.cc
