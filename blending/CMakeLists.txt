@@ -12,6 +12,9 @@ hipbot_module(blending
     panda_episode.cc
     panda_experts.cc
     panda_rollout.cc
+    mema_experts.cc
+    mema_rollout.cc
+    mema_episode.cc
     thread_pool.cc
   PUBLIC_DEPS hipbot::experts hipbot::envs hipbot::solvers Threads::Threads
 )

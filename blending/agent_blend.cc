@@ -6,18 +6,18 @@ std::string_view to_string(AgentCombination combination) {
   return combination == AgentCombination::kArgmin ? "argmin" : "paper_sum";
 }
 
-experts::ConfigVector combine_agents(const std::vector<experts::ConfigRmp>& agents,
+experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff) {
-  const int dof = agents.empty() ? 0 : static_cast<int>(agents.front().f.size());
+  const int dof = count == 0 ? 0 : static_cast<int>(agents[0].f.size());
   if (combination == AgentCombination::kPaperSum) {
     experts::ConfigVector a = experts::ConfigVector::Zero(dof);
-    for (const experts::ConfigRmp& agent : agents) a += experts::resolve(agent, relative_cutoff);
+    for (int j = 0; j < count; ++j) a += experts::resolve(agents[j], relative_cutoff);
     return a;
   }
   experts::ConfigRmp total(dof);
-  for (const experts::ConfigRmp& agent : agents) {
-    total.f += agent.f;
-    total.M += agent.M;
+  for (int j = 0; j < count; ++j) {
+    total.f += agents[j].f;
+    total.M += agents[j].M;
   }
   return experts::resolve(total, relative_cutoff);
 }

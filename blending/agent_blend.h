@@ -16,7 +16,11 @@ namespace hipbot::blending {
 enum class AgentCombination { kArgmin, kPaperSum };
 std::string_view to_string(AgentCombination combination);
 
-experts::ConfigVector combine_agents(const std::vector<experts::ConfigRmp>& agents,
+experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff = 1e-9);
+inline experts::ConfigVector combine_agents(const std::vector<experts::ConfigRmp>& agents,
+                                            AgentCombination combination, double relative_cutoff = 1e-9) {
+  return combine_agents(agents.data(), static_cast<int>(agents.size()), combination, relative_cutoff);
+}
 
 }  // namespace hipbot::blending

@@ -67,6 +67,7 @@ struct EpisodeMetrics {
   double latency_mean_ms = 0.0;
   double latency_p95_ms = 0.0;
   double planning_hz = 0.0;  // 1 / mean latency (0 when nothing was planned)
+  std::vector<double> tracking_error;  // MEMA: mean TCP-to-reference distance per agent (empty elsewhere)
 };
 
 // Fills the latency fields of `m` from the measured plan times (s).

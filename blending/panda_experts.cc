@@ -1,7 +1,11 @@
 #include "blending/panda_experts.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "blending/distance_tasks.h"
+#include "blending/joint_experts.h"
 
 namespace hipbot::blending {
 namespace {
@@ -13,43 +17,7 @@ using experts::ConfigRmp;
 using experts::TaskState;
 
 constexpr int kDof = envs::kPandaDof;
-
-// A 1-D task x = (distance) / unit with J = n^T J_point / unit and the matching curvature term,
-// for a robot point moving relative to a surface point moving at `surface_velocity`.
-TaskState distance_state(double distance, const Eigen::Vector3d& normal, const PointKinematics& point,
-                         const PandaVector& qd, const Eigen::Vector3d& surface_velocity,
-                         double curvature, double unit) {
-  TaskState task;
-  task.x.resize(1);
-  task.xdot.resize(1);
-  task.J.resize(1, kDof);
-  task.Jdot_qdot.resize(1);
-  task.x[0] = distance / unit;
-  task.J = normal.transpose() * point.jacobian / unit;
-  task.xdot[0] = normal.dot(point.jacobian * qd - surface_velocity) / unit;
-  task.Jdot_qdot[0] = (normal.dot(point.jdot_qdot) + curvature) / unit;
-  return task;
-}
-
-// The same for the distance between two robot points (self-collision): J = n^T (J_a - J_b).
-TaskState pair_state(const PointKinematics& a, const PointKinematics& b, double radii,
-                     const PandaVector& qd, double unit) {
-  const Eigen::Vector3d offset = a.position - b.position;
-  const double length = std::max(offset.norm(), 1e-9);
-  const Eigen::Vector3d n = offset / length;
-  const Eigen::Vector3d relative = (a.jacobian - b.jacobian) * qd;
-  const double curvature = (relative.squaredNorm() - std::pow(n.dot(relative), 2)) / length;
-  TaskState task;
-  task.x.resize(1);
-  task.xdot.resize(1);
-  task.J.resize(1, kDof);
-  task.Jdot_qdot.resize(1);
-  task.x[0] = (length - radii) / unit;
-  task.J = n.transpose() * (a.jacobian - b.jacobian) / unit;
-  task.xdot[0] = n.dot(relative) / unit;
-  task.Jdot_qdot[0] = (n.dot(a.jdot_qdot - b.jdot_qdot) + curvature) / unit;
-  return task;
-}
+constexpr std::array<int, kDof> kAllJoints{0, 1, 2, 3, 4, 5, 6};
 
 void add_collision(const TaskState& task, const experts::CollisionAvoidanceParams& params, ConfigRmp& into) {
   experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params), 1.0, into);
@@ -64,32 +32,14 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
   const auto& spheres = kinematics.spheres();
   const auto& model = kinematics.model();
   switch (i) {
-    case static_cast<int>(PandaExpert::kJointLimits): {
-      for (int j = 0; j < kDof; ++j) {
-        for (const double side : {1.0, -1.0}) {
-          TaskState task;
-          task.x.resize(1);
-          task.xdot.resize(1);
-          task.J = experts::TaskJacobian::Zero(1, kDof);
-          task.Jdot_qdot = experts::TaskVector::Zero(1);
-          const double distance = side > 0 ? q[j] - model.q_min[j] : model.q_max[j] - q[j];
-          task.x[0] = distance / params_.joint_limit_unit;
-          task.J(0, j) = side / params_.joint_limit_unit;
-          task.xdot[0] = side * qd[j] / params_.joint_limit_unit;
-          add_collision(task, params_.joint_limit, rmp);
-        }
-      }
+    case static_cast<int>(PandaExpert::kJointLimits):
+      add_joint_limit_barriers(kAllJoints, q, qd, model.q_min, model.q_max, params_.joint_limit_unit,
+                               params_.joint_limit, rmp);
       return rmp;
-    }
-    case static_cast<int>(PandaExpert::kVelocityLimits): {
-      for (int j = 0; j < kDof; ++j) {
-        const double ratio = std::min(std::abs(qd[j]) / model.qd_max[j], 0.999);
-        const double metric = params_.velocity_limit_metric * ratio * ratio / (1.0 - ratio * ratio);
-        rmp.M(j, j) += metric;
-        rmp.f[j] -= metric * params_.velocity_limit_gain * qd[j];
-      }
+    case static_cast<int>(PandaExpert::kVelocityLimits):
+      add_velocity_limits(kAllJoints, qd, model.qd_max, params_.velocity_limit_metric,
+                          params_.velocity_limit_gain, rmp);
       return rmp;
-    }
     case static_cast<int>(PandaExpert::kSelfCollision): {
       for (const auto& [a, b] : model.self_collision_spheres) {
         const double radii = model.spheres[a].radius + model.spheres[b].radius;
@@ -153,12 +103,9 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
       }
       return rmp;
     }
-    case static_cast<int>(PandaExpert::kDamper): {
-      // experts::damper on the identity task, written out: 7 joints exceed a TaskVector's 4.
-      rmp.M.diagonal().array() += params_.damper.metric;
-      rmp.f -= params_.damper.metric * params_.damper.gain * qd;
+    case static_cast<int>(PandaExpert::kDamper):
+      add_joint_damper(kAllJoints, qd, params_.damper, rmp);
       return rmp;
-    }
     default: {
       const int curl = i - static_cast<int>(PandaExpert::kFirstCurl);
       if (curl < 0 || curl >= 4) return rmp;

@@ -28,35 +28,26 @@ DualArmKinematics::DualArmKinematics(DualArmModel model)
   for (int k = 0; k < kArms; ++k) arm_spheres_[k].resize(model_.arm.spheres.size());
 }
 
-DualArmPoint DualArmKinematics::lift(const PointKinematics& local, int arm, double yaw_rate,
-                                     const Eigen::Matrix3d& R, const PandaVector& arm_qd) const {
+DualArmPoint DualArmKinematics::lift(const PointKinematics& local, int arm, double height) const {
   DualArmPoint p;
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d w = yaw_rate * z;
-  p.position = R * local.position;
-  p.jacobian.col(0) = z.cross(p.position);
-  if (arm >= 0) p.jacobian.middleCols<kPandaDof>(arm_offset(arm)) = R * local.jacobian;
-  const Eigen::Vector3d arm_velocity = arm >= 0 ? Eigen::Vector3d(R * (local.jacobian * arm_qd))
-                                                : Eigen::Vector3d::Zero();
-  p.jdot_qdot = w.cross(w.cross(p.position)) + 2.0 * w.cross(arm_velocity);
-  if (arm >= 0) p.jdot_qdot += R * local.jdot_qdot;
+  p.position = local.position + Eigen::Vector3d(0.0, 0.0, height);
+  p.jacobian.col(0) = Eigen::Vector3d::UnitZ();
+  if (arm >= 0) p.jacobian.middleCols<kPandaDof>(arm_offset(arm)) = local.jacobian;
+  p.jdot_qdot = local.jdot_qdot;
   return p;
 }
 
 void DualArmKinematics::evaluate(const DualArmVector& q, const DualArmVector& qd) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (int k = 0; k < kArms; ++k) {
-    const PandaVector arm_q = q.segment<kPandaDof>(arm_offset(k));
-    const PandaVector arm_qd = qd.segment<kPandaDof>(arm_offset(k));
-    arms_[k].evaluate(arm_q, arm_qd);
+    arms_[k].evaluate(q.segment<kPandaDof>(arm_offset(k)), qd.segment<kPandaDof>(arm_offset(k)));
     const auto& local = arms_[k].spheres();
-    for (size_t s = 0; s < local.size(); ++s) arm_spheres_[k][s] = lift(local[s], k, qd[0], R, arm_qd);
-    tcps_[k] = lift(arms_[k].tcp(), k, qd[0], R, arm_qd);
+    for (size_t s = 0; s < local.size(); ++s) arm_spheres_[k][s] = lift(local[s], k, q[0]);
+    tcps_[k] = lift(arms_[k].tcp(), k, q[0]);
   }
   for (size_t s = 0; s < model_.torso_spheres.size(); ++s) {
     PointKinematics fixed;
     fixed.position = model_.torso_spheres[s].head<3>();
-    torso_spheres_[s] = lift(fixed, -1, qd[0], R, PandaVector::Zero());
+    torso_spheres_[s] = lift(fixed, -1, q[0]);
   }
 }
 

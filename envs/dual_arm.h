@@ -1,12 +1,13 @@
 #pragma once
-// The MEMA robot (HiPBOT paper section 4.3): two Panda arms on a torso that turns about the
-// vertical axis, the shared joint of both agents. Configuration (kDualArmDof = 15):
-//   q[0] torso yaw, q[1..7] the left arm (agent 0), q[8..14] the right arm (agent 1).
+// The MEMA robot (HiPBOT paper section 4.3; TIAGo++ has a torso lift): two Panda arms on a
+// torso lift, the shared joint of both agents. Configuration (kDualArmDof = 15):
+//   q[0] torso lift (m), q[1..7] the left arm (agent 0), q[8..14] the right arm (agent 1).
 // Each arm's kinematics (panda_kinematics.h) run in the torso frame from its mount; a point p
-// of arm k in the world is p = Rz(q0) p_t(q_k), so with w = qd0 z,
-//   J = [ z x p | 0.. R J_t .. 0 ],
-//   Jdot qdot = w x (w x p) + 2 w x (R J_t qd_k) + R (Jdot_t qd_k)_t.
-// The torso carries its own collision spheres (a column on the vertical axis).
+// of arm k in the world is p = p_t(q_k) + q0 z, so
+//   J = [ z | 0.. J_t .. 0 ],   Jdot qdot = (Jdot_t qd_k)_t.
+// The lift carries the torso's collision spheres (a column on the vertical axis).
+// (A turning torso was tried first: its long lever let one agent's tracking swing the other
+// arm away, and the arms did not recover within an episode.)
 
 #include <Eigen/Geometry>
 #include <array>
@@ -33,9 +34,9 @@ struct DualArmModel {
   std::array<Eigen::Isometry3d, kArms> mounts{
       Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.22, 0.6)),
       Eigen::Isometry3d(Eigen::Translation3d(0.0, -0.22, 0.6))};
-  double torso_min = -1.2, torso_max = 1.2;  // rad
-  double torso_qd_max = 1.0;                 // rad/s
-  double torso_qdd_max = 5.0;                // rad/s^2
+  double torso_min = -0.15, torso_max = 0.25;  // m, about the mounts' height
+  double torso_qd_max = 0.3;                   // m/s
+  double torso_qdd_max = 2.0;                  // m/s^2
   std::vector<Eigen::Vector4d> torso_spheres{  // x, y, z, radius in the torso frame
       {0.0, 0.0, 0.15, 0.14}, {0.0, 0.0, 0.35, 0.14}, {0.0, 0.0, 0.52, 0.14},
       {0.0, 0.12, 0.6, 0.08}, {0.0, -0.12, 0.6, 0.08}};
@@ -61,8 +62,7 @@ class DualArmKinematics {
   const DualArmModel& model() const { return model_; }
 
  private:
-  DualArmPoint lift(const PointKinematics& local, int arm, double yaw_rate,
-                    const Eigen::Matrix3d& R, const PandaVector& arm_qd) const;
+  DualArmPoint lift(const PointKinematics& local, int arm, double height) const;
 
   DualArmModel model_;
   std::array<PandaKinematics, kArms> arms_;

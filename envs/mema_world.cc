@@ -13,10 +13,16 @@ MemaWorld::MemaWorld(DualArmModel model, MemaWorldConfig config, std::uint64_t s
   std::uniform_real_distribution<double> jitter(-config_.seed_jitter, config_.seed_jitter);
   for (int k = 0; k < kArms; ++k) {
     const double side = k == 0 ? 1.0 : -1.0;
-    centres_[k] = config_.reference_centre + Eigen::Vector3d(jitter(rng), side * config_.reference_offset_y + jitter(rng), jitter(rng));
+    // No jitter across: the circles keep their 2 cm gap (overlapping ones swap the hands' sides).
+    centres_[k] = config_.reference_centre + Eigen::Vector3d(jitter(rng), side * config_.reference_offset_y, jitter(rng));
   }
   obstacle_.radius = config_.obstacle_radius;
-  obstacle_.centre = config_.reference_centre + Eigen::Vector3d(0.1 + jitter(rng), jitter(rng), jitter(rng));
+  // In front of one circle's outer half (the seed picks which), close enough to the circle's
+  // plane that the hand passing there must give way.
+  const double obstacle_side = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
+  obstacle_.centre = config_.reference_centre +
+                     Eigen::Vector3d(0.07 + jitter(rng), obstacle_side * (config_.reference_offset_y + 0.05) + jitter(rng),
+                                     jitter(rng));
   obstacle_centre_z_ = obstacle_.centre.z();
   obstacle_.velocity = Eigen::Vector3d(0.0, 0.0, std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0) *
                        config_.obstacle_speed;

@@ -1,9 +1,11 @@
 #pragma once
 // The MEMA world (HiPBOT paper section 4.3, Fig. 1 left): the dual-arm robot of dual_arm.h, each
 // arm an agent tracking its own moving reference, a circle in the vertical plane in front of the
-// robot. The two circles overlap (their centres 2 * reference_offset_y apart, less than two
-// radii) and run in antiphase, so following both references exactly would bring the hands
-// together: the agents conflict. One sphere obstacle moves up and down between them.
+// robot. The two circles run in antiphase and nearly touch (their centres 2 * reference_offset_y
+// apart, 2 cm more than two radii), so following both references exactly would bring the hands
+// together once per turn: the agents conflict. (Circles that overlap make the references swap
+// sides, and the arms then tangle.) One sphere obstacle moves up and down in front of one
+// circle's outer half, in the way of that hand.
 //
 // Collisions: either arm's spheres (bases excepted) with the floor, the obstacle, the other
 // arm, the torso (links from 3 on: the shoulders sit on the torso), or its own self-collision
@@ -22,13 +24,15 @@ struct MemaWorldConfig {
   double dt = 0.01;
   int max_steps = 1000;           // 10 s
   Eigen::Vector3d reference_centre{0.55, 0.0, 0.95};  // between the two circles, m
-  double reference_offset_y = 0.12;  // each circle's centre is this far left / right of it
+  double reference_offset_y = 0.16;  // each circle's centre is this far left / right of it
   double reference_radius = 0.15;
   double reference_period = 5.0;  // s per turn
   double obstacle_radius = 0.06;
   double obstacle_speed = 0.1;    // m/s, vertical, bouncing within centre z +- obstacle_travel
   double obstacle_travel = 0.2;
   double seed_jitter = 0.03;      // m: the seed moves the references' and the obstacle's centres
+  // An episode succeeds without a collision and with both agents' mean tracking error at most this.
+  double tracking_tolerance = 0.05;  // m
 };
 
 struct Reference {
@@ -44,6 +48,7 @@ class MemaWorld {
   const DualArmVector& q() const { return q_; }
   const DualArmVector& qd() const { return qd_; }
   const SphereObstacle& obstacle() const { return obstacle_; }
+  double obstacle_centre_z() const { return obstacle_centre_z_; }  // it bounces about this height
   double time() const { return steps_ * config_.dt; }
   int steps() const { return steps_; }
   bool out_of_steps() const { return steps_ >= config_.max_steps; }

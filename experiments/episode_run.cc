@@ -142,14 +142,38 @@ blending::EpisodeMetrics run_panda(const RunSpec& spec, blending::Blender& blend
   return result.metrics;
 }
 
+void write_mema_trajectory(const blending::MemaEpisodeResult& result, const std::string& path) {
+  std::ofstream out = open_trajectory(path);
+  out << "time,tracking_error_left,tracking_error_right,torso,collision\n";
+  for (const auto& p : result.trajectory) {
+    out << p.time << ',' << p.tracking_error[0] << ',' << p.tracking_error[1] << ',' << p.torso << ','
+        << (p.collision ? 1 : 0) << '\n';
+  }
+}
+
+blending::EpisodeMetrics run_mema(const RunSpec& spec, blending::Blender& blender) {
+  const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, spec.mema, spec.seed);
+  const blending::MemaExpertBank bank;
+  blending::MemaCostParams cost = spec.mema_cost;
+  cost.horizon = spec.cost.horizon;
+  const blending::MemaRolloutEvaluator evaluator(bank, cost);
+  blending::EpisodeOptions options = spec.episode;
+  options.record_trajectory = !spec.trajectory_csv.empty();
+  const blending::MemaEpisodeResult result = blending::run_mema_episode(world, bank, evaluator, blender, options);
+  if (options.record_trajectory) write_mema_trajectory(result, spec.trajectory_csv);
+  return result.metrics;
+}
+
 }  // namespace
 
 blending::EpisodeMetrics run_spec_episode(const RunSpec& spec) {
-  if (spec.env != "box" && spec.env != "maze" && spec.env != "panda") {
-    throw std::invalid_argument("env: unknown world '" + spec.env + "' (known: box, maze, panda)");
+  if (spec.env != "box" && spec.env != "maze" && spec.env != "panda" && spec.env != "mema") {
+    throw std::invalid_argument("env: unknown world '" + spec.env + "' (known: box, maze, panda, mema)");
   }
   const std::unique_ptr<blending::Blender> blender = make_spec_blender(spec);
-  return spec.env == "panda" ? run_panda(spec, *blender) : run_planar(spec, *blender);
+  if (spec.env == "panda") return run_panda(spec, *blender);
+  if (spec.env == "mema") return run_mema(spec, *blender);
+  return run_planar(spec, *blender);
 }
 
 std::string metrics_json(const RunSpec& spec, const blending::EpisodeMetrics& m) {
@@ -162,6 +186,10 @@ std::string metrics_json(const RunSpec& spec, const blending::EpisodeMetrics& m)
                    {"horizon", planned ? nlohmann::json(spec.cost.horizon) : nlohmann::json()},
                    {"seed", spec.seed},
                    {"obstacles", spec.env == "panda" ? nlohmann::json(spec.panda.obstacles) : nlohmann::json()},
+                   {"combination", spec.env == "mema" ? nlohmann::json(std::string(blending::to_string(
+                                                            spec.mema_cost.combination)))
+                                                      : nlohmann::json()},
+                   {"tracking_error", m.tracking_error.empty() ? nlohmann::json() : nlohmann::json(m.tracking_error)},
                    {"success", m.success},
                    {"reached", m.reached},
                    {"safe", m.safe},
@@ -179,7 +207,8 @@ std::string metrics_json(const RunSpec& spec, const blending::EpisodeMetrics& m)
 }
 
 void print_metrics(const RunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out) {
-  const char* unit = spec.env == "panda" ? "m" : "px";
+  const bool metres = spec.env == "panda" || spec.env == "mema";
+  const char* unit = metres ? "m" : "px";
   out << spec.env << (spec.dynamic ? " (dynamic)" : " (static)");
   if (spec.env == "panda") out << ", " << spec.panda.obstacles << " obstacles";
   out << ", " << spec.method;
@@ -188,7 +217,11 @@ void print_metrics(const RunSpec& spec, const blending::EpisodeMetrics& m, std::
   out << ", seed " << spec.seed << ", " << blending::to_string(spec.episode.mode) << '\n'
       << "  SUC " << (m.success ? "yes" : "no") << "  reached " << (m.reached ? "yes" : "no")
       << "  SAFE " << (m.safe ? "yes" : "no") << " (" << m.collisions << " collision steps)\n"
-      << "  D2G " << m.d2g << ' ' << unit << "  TS " << m.steps << " steps\n"
+      << (spec.env == "mema" ? "  mean tracking error " : "  D2G ") << m.d2g << ' ' << unit;
+  if (m.tracking_error.size() == 2) {
+    out << " (left " << m.tracking_error[0] << ", right " << m.tracking_error[1] << ")";
+  }
+  out << "  TS " << m.steps << " steps\n"
       << "  planning: " << m.plans << " plans, " << m.planning_hz << " Hz, latency mean "
       << m.latency_mean_ms << " ms, p95 " << m.latency_p95_ms << " ms\n"
       << "  pseudo-inverse: " << m.resolve_clamps << " clamped singular values, "

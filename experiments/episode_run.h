@@ -1,11 +1,12 @@
 #pragma once
-// `hipbot run`: one episode in a planar world (box, maze) or the Panda box-to-box world, its
-// metrics as text or as one JSON line.
+// `hipbot run`: one episode in a planar world (box, maze), the Panda box-to-box world or the
+// two-arm MEMA world, its metrics as text or as one JSON line.
 
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 
+#include "blending/mema_episode.h"
 #include "blending/panda_episode.h"
 #include "blending/planar_episode.h"
 
@@ -14,7 +15,7 @@ namespace hipbot::experiments {
 // Everything one episode depends on; `hipbot run` fills it from a YAML config (run_config.h) and
 // then from its command-line options.
 struct RunSpec {
-  std::string env = "box";  // box | maze | panda
+  std::string env = "box";  // box | maze | panda | mema
   bool dynamic = false;      // panda: obstacles move as panda_dynamic_motion says
   double obstacle_speed = 10.0;  // px/s when dynamic (the paper's "10-pixel velocity level")
   double obstacle_accel = 0.0;   // px/s^2 Brownian acceleration when dynamic (maze stress tests)
@@ -30,6 +31,8 @@ struct RunSpec {
   envs::ObstacleMotion panda_dynamic_motion = envs::ObstacleMotion::kConstantVelocity;
   blending::PandaCostParams panda_cost;  // its horizon is cost.horizon
   blending::PandaExpertParams panda_experts;
+  envs::MemaWorldConfig mema;
+  blending::MemaCostParams mema_cost;  // its horizon is cost.horizon
   blending::BlenderOptions blender;
   blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written

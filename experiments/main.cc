@@ -124,8 +124,9 @@ int main(int argc, char** argv) {
   double latency_ms = -1.0;
   double planner_limit_ms = -1.0;
   int obstacles = -1;
-  auto* run = app.add_subcommand("run", "One episode in a planar world or the Panda world");
-  run->add_option("--env", run_spec.env, "box, maze or panda")->check(CLI::IsMember({"box", "maze", "panda"}));
+  auto* run = app.add_subcommand("run", "One episode in a planar, the Panda or the MEMA world");
+  run->add_option("--env", run_spec.env, "box, maze, panda or mema")
+      ->check(CLI::IsMember({"box", "maze", "panda", "mema"}));
   run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
   run->add_option("--obstacles", obstacles, "maze, panda: number of obstacles")->check(CLI::Range(0, 200));
   run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);

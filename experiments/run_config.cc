@@ -133,7 +133,7 @@ namespace {
 void apply_run_config_node(const YAML::Node& root, RunSpec& spec) {
   RunSpec s = spec;  // all or nothing: spec is untouched when a key is refused
   Section top(root, "");
-  top.text("env", s.env, {"box", "maze", "panda"});
+  top.text("env", s.env, {"box", "maze", "panda", "mema"});
   top.flag("dynamic", s.dynamic);
   top.non_negative("obstacle_speed", s.obstacle_speed);
   top.non_negative("obstacle_accel", s.obstacle_accel);
@@ -203,6 +203,29 @@ void apply_run_config_node(const YAML::Node& root, RunSpec& spec) {
   panda_experts.positive("collision_cutoff", s.panda_experts.collision_cutoff);
   panda_experts.finish();
   panda.finish();
+
+  Section mema = top.child("mema");
+  mema.positive("dt", s.mema.dt);
+  mema.integer("max_steps", s.mema.max_steps, 1, 10'000'000);
+  mema.non_negative("reference_offset_y", s.mema.reference_offset_y);
+  mema.positive("reference_radius", s.mema.reference_radius);
+  mema.positive("reference_period", s.mema.reference_period);
+  mema.positive("obstacle_radius", s.mema.obstacle_radius);
+  mema.non_negative("obstacle_speed", s.mema.obstacle_speed);
+  mema.non_negative("obstacle_travel", s.mema.obstacle_travel);
+  mema.non_negative("seed_jitter", s.mema.seed_jitter);
+  mema.positive("tracking_tolerance", s.mema.tracking_tolerance);
+  std::string combination(blending::to_string(s.mema_cost.combination));
+  mema.text("combination", combination, {"argmin", "paper_sum"});
+  s.mema_cost.combination =
+      combination == "argmin" ? blending::AgentCombination::kArgmin : blending::AgentCombination::kPaperSum;
+  Section mema_cost = mema.child("cost");
+  mema_cost.non_negative("tracking_weight", s.mema_cost.tracking_weight);
+  mema_cost.non_negative("collision_weight", s.mema_cost.collision_weight);
+  mema_cost.positive("collision_length", s.mema_cost.collision_length);
+  mema_cost.positive("rollout_dt", s.mema_cost.rollout_dt);
+  mema_cost.finish();
+  mema.finish();
 
   Section experts = top.child("experts");
   experts.positive("length_unit", s.experts.length_unit);

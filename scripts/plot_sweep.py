@@ -11,6 +11,10 @@ matplotlib (run with /usr/bin/python3):
   plot_sweep.py reach   DIR [--out F.png]   measured box success against box height beside the
                                             reach model of docs/feasibility_2d.md point 3
                                             (reach_ablation)
+  plot_sweep.py bars    DIR [--out F.png]   SUC and SAFE as grouped bars against the grid's last
+                                            key, one bar per method set-up, one row of panels
+                                            per value of the other keys (panda_obstacles: the
+                                            paper's Panda figure)
 
 Every point is a share of episodes with its 95 % Wilson interval; the number of episodes per point
 is in the legend. Values of a key that the grid does not vary are taken from the experiment's
@@ -143,6 +147,54 @@ def stress(sweep, out):
     fig.savefig(out, dpi=110)
 
 
+def short_setup(label):
+    """Set-up labels without the latency model's boilerplate: 'hipbot h=10 A 156 ms'."""
+    try:
+        head, extra = label.split(" ", 2)[0:2], label.split(" ", 2)[2]
+        params = json.loads(extra)
+    except (IndexError, ValueError):
+        return label
+    episode = params.get("episode", {})
+    if episode.get("mode") == "async-sim" and episode.get("latency", {}).get("model") == "fixed":
+        return " ".join(head) + f" A {episode['latency']['fixed_ms']:g} ms"
+    return label
+
+
+def bars(sweep, out):
+    keys = sweep.grid_keys()
+    x_key, facet_keys = keys[-1], keys[:-1]
+    facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    for row in sweep.rows:
+        facet = ", ".join(f"{k}={sweep.value(row, k)}" for k in facet_keys) or "all"
+        facets[facet][short_setup(sweep.setup(row))][sweep.value(row, x_key)].append(row)
+    metrics = [("success", "SUC (collision-free success)"), ("safe", "SAFE (no collision)")]
+    fig, axes = plt.subplots(len(facets), 2, figsize=(14, 3.8 * len(facets)), squeeze=False)
+    for r, (facet, groups) in enumerate(sorted(facets.items())):
+        setups = sorted(groups)
+        xs = sorted({x for g in groups.values() for x in g})
+        width = 0.8 / max(len(setups), 1)
+        for c, (metric, name) in enumerate(metrics):
+            ax = axes[r][c]
+            for k, setup in enumerate(setups):
+                values = [share(groups[setup].get(x, []), metric) for x in xs]
+                positions = [i + (k - (len(setups) - 1) / 2) * width for i in range(len(xs))]
+                counts = sorted({v[3] for v in values})
+                ax.bar(positions, [v[0] for v in values], width,
+                       yerr=[[max(v[1], 0.0) for v in values], [max(v[2], 0.0) for v in values]], capsize=2,
+                       label=f"{setup} (n={'/'.join(map(str, counts))})")
+            ax.set_xticks(range(len(xs)))
+            ax.set_xticklabels([str(x) for x in xs])
+            ax.set_xlabel(x_key)
+            ax.set_ylabel("% of episodes")
+            ax.set_ylim(0, 105)
+            ax.set_title(f"{name} — {facet}")
+            ax.grid(alpha=0.3, axis="y")
+    axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.suptitle(f"{sweep.config.get('name')}: {len(sweep.rows)} episodes, 95 % Wilson intervals")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
 def horizon(sweep, out):
     groups = defaultdict(lambda: defaultdict(list))
     for row in sweep.rows:
@@ -218,7 +270,7 @@ def reach(sweep, out):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("kind", choices=["stress", "horizon", "rates", "reach"])
+    parser.add_argument("kind", choices=["stress", "horizon", "rates", "reach", "bars"])
     parser.add_argument("folder")
     parser.add_argument("--out", help="PNG path (default: FOLDER/<kind>.png)")
     args = parser.parse_args()
@@ -226,7 +278,8 @@ def main():
     if not sweep.rows:
         raise SystemExit(f"{args.folder}: no finished episodes")
     out = args.out or os.path.join(args.folder, f"{args.kind}.png")
-    {"stress": stress, "horizon": horizon, "rates": rates, "reach": reach}[args.kind](sweep, out)
+    {"stress": stress, "horizon": horizon, "rates": rates, "reach": reach,
+     "bars": bars}[args.kind](sweep, out)
     print(out)
 
 

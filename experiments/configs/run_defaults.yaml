@@ -2,7 +2,7 @@
 # experiments_test/RunConfig.DefaultsFileMatchesTheCode keeps this file and the code in step).
 # Units: px, s, px/s, px/s^2 (the Panda's section: m, s, m/s); experts in internal units of
 # experts.length_unit px.
-env: box                 # box | maze | panda
+env: box                 # box | maze | panda | mema
 dynamic: false           # moving obstacles (panda: as panda.dynamic_motion says)
 obstacle_speed: 10.0     # px/s when dynamic (the paper's "10-pixel velocity level")
 obstacle_accel: 0.0      # px/s^2 Brownian acceleration of obstacles when dynamic
@@ -47,6 +47,24 @@ panda:                   # the Panda box-to-box world (envs/panda_world.h); cost
     collision_weight: 100.0
     collision_length: 0.02  # l, m
     rollout_dt: 0.05     # s per rollout step (h = 10 looks 0.5 s ahead)
+
+mema:                    # the two-arm MEMA world (envs/mema_world.h); cost.horizon applies
+  dt: 0.01
+  max_steps: 1000        # the episode's length: tracking runs for all of it
+  reference_offset_y: 0.16  # each reference circle's centre this far left / right of the middle
+  reference_radius: 0.15
+  reference_period: 5.0  # s per turn; the circles overlap and run in antiphase
+  obstacle_radius: 0.06
+  obstacle_speed: 0.1    # m/s, vertical, bouncing
+  obstacle_travel: 0.2   # m about its centre height
+  seed_jitter: 0.03      # m, seed-drawn offsets of the circles' and the obstacle's centres
+  tracking_tolerance: 0.05  # success: no collision and both mean tracking errors within this
+  combination: argmin    # argmin: (sum_j M_j)^+ sum_j f_j | paper_sum: sum_j M_j^+ f_j
+  cost:
+    tracking_weight: 100.0  # w_t per m
+    collision_weight: 100.0
+    collision_length: 0.02
+    rollout_dt: 0.05
 
 experts:                 # the planar experts
   length_unit: 25.0      # px per internal unit

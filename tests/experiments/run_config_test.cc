@@ -38,7 +38,11 @@ std::string describe(const RunSpec& s) {
     << s.panda_cost.collision_weight << s.panda_cost.collision_length << s.panda_cost.rollout_dt
     << s.panda_experts.goal.gain << s.panda_experts.goal.w_u << s.panda_experts.collision.epsilon
     << s.panda_experts.collision.alpha << s.panda_experts.collision.eta << s.panda_experts.curl.gain
-    << s.panda_experts.collision_cutoff;
+    << s.panda_experts.collision_cutoff << s.mema.dt << s.mema.max_steps << s.mema.reference_offset_y
+    << s.mema.reference_radius << s.mema.reference_period << s.mema.obstacle_radius << s.mema.obstacle_speed
+    << s.mema.obstacle_travel << s.mema.seed_jitter << s.mema.tracking_tolerance
+    << static_cast<int>(s.mema_cost.combination) << s.mema_cost.tracking_weight
+    << s.mema_cost.collision_weight << s.mema_cost.collision_length << s.mema_cost.rollout_dt;
   return o.str();
 }
 
