@@ -481,7 +481,7 @@ std::string report_markdown(const std::vector<json>& rows) {
   struct Group {
     std::string label;
     int episodes = 0, failed = 0, success = 0, safe = 0;
-    bool metres = false;  // Panda rows: distances in m, else px
+    bool metres = false;  // Panda and MEMA rows: distances in m, else px
     std::vector<double> d2g, steps, hz;
   };
   std::map<std::string, Group> groups;
@@ -504,7 +504,7 @@ std::string report_markdown(const std::vector<json>& rows) {
     g.success += m.at("success").get<bool>();
     g.safe += m.at("safe").get<bool>();
     g.d2g.push_back(m.at("d2g").get<double>());
-    g.metres |= m.value("env", "") == "panda";
+    g.metres |= m.value("env", "") == "panda" || m.value("env", "") == "mema";
     g.steps.push_back(m.at("steps").get<double>());
     // RMPflow's fixed blend costs nothing: its "rate" would only measure the loop.
     if (m.at("planning_hz").get<double>() > 0 && m.value("method", "") != "rmpflow") {

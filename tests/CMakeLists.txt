@@ -70,11 +70,12 @@ hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc en
 target_link_libraries(envs_test PRIVATE hipbot::envs)
 
 hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test.cc
-            blending/panda_experts_test.cc)
+            blending/panda_experts_test.cc blending/mema_test.cc)
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
 # Every shipped experiment file loads and validates.
 foreach(config quick table1_static table2_dynamic stress_methods stress_hipbot horizon_ablation
+               panda_obstacles mema
                solver_ablation reach_ablation)
   add_test(NAME experiment_config_${config}_validates
            COMMAND ${HIPBOT_CLI} experiment ${PROJECT_SOURCE_DIR}/experiments/configs/${config}.yaml

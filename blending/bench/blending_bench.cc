@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "blending/blenders.h"
+#include "blending/mema_rollout.h"
 #include "blending/panda_rollout.h"
 #include "blending/rollout_evaluator.h"
 
@@ -60,6 +61,16 @@ BENCHMARK(BM_HipbotPlanPanda3)->Unit(benchmark::kMillisecond);
 
 void BM_HipbiPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbi", 50); }
 BENCHMARK(BM_HipbiPlanPanda3)->Unit(benchmark::kMillisecond);
+
+// The MEMA world: the 8 x 2 cost matrix (16 rollouts of h = 10, each stepping both agents'
+// blends) and the UOT plan on it.
+void BM_HipbotPlanMema(benchmark::State& state) {
+  const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
+  const blending::MemaExpertBank bank;
+  const blending::MemaRolloutEvaluator evaluator(bank, {});
+  plan_repeatedly(state, "hipbot", blending::MemaPlanningProblem(evaluator, world));
+}
+BENCHMARK(BM_HipbotPlanMema)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

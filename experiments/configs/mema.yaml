@@ -1,0 +1,15 @@
+# The MEMA task (paper section 4.3): two Panda arms on a torso lift track antiphase reference
+# circles that nearly touch, past a moving obstacle (envs/mema_world.h). RMPflow (fixed blend)
+# against HiPBOT (h = 10, n = 8 experts x m = 2 agents), the agents combined by the argmin of the
+# summed energy and, as an ablation, by the paper's sum of natural accelerations. Plans every
+# 5 steps (50 ms): a MEMA plan takes ~25 ms here (BENCHMARKS.md).
+name: mema
+base:
+  env: mema
+  episode: {replan_every: 5}
+variants:
+  - {method: rmpflow}
+  - {method: hipbot, cost: {horizon: 10}}
+  - {method: hipbot, cost: {horizon: 10}, mema: {combination: paper_sum}}
+  - {method: rmpflow, mema: {combination: paper_sum}}
+seeds: {first: 0, count: 30}
