@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
+#include "blending/panda_episode.h"
 #include "blending/panda_experts.h"
 #include "blending/panda_rollout.h"
 
@@ -227,6 +228,36 @@ TEST(PandaRollout, CostMatrixRanksTheTargetBelowTheDamper) {
   one_hot[static_cast<int>(PandaExpert::kTarget)] = 1.0;
   EXPECT_DOUBLE_EQ(evaluator.blended_cost(world, one_hot), C(static_cast<int>(PandaExpert::kTarget), 0));
   EXPECT_GT(PandaRolloutEvaluator::clearance(world.kinematics(), scene_of(world)), 0.0);
+}
+
+// The episode runner on fixed seeds: HiPBOT (planning every step) reaches the target through
+// three moving obstacles without a collision; two runs of the same seed are identical; RMPflow
+// and HiPBOT plan as many times as there are steps.
+TEST(PandaEpisode, HipbotReachesThroughMovingObstaclesAndIsReproducible) {
+  envs::PandaWorldConfig config;
+  config.obstacles = 3;
+  config.motion = envs::ObstacleMotion::kConstantVelocity;
+  const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, 3);
+  const PandaExpertBank bank;
+  const PandaRolloutEvaluator evaluator(bank, {});
+  EpisodeOptions options;
+  options.record_trajectory = true;
+  auto run = [&](const char* method) {
+    auto blender = make_blender(method, {});
+    return run_panda_episode(world, bank, evaluator, *blender, options);
+  };
+  const PandaEpisodeResult hipbot = run("hipbot");
+  EXPECT_TRUE(hipbot.metrics.success) << "d2g " << hipbot.metrics.d2g << ", collisions " << hipbot.metrics.collisions;
+  EXPECT_LE(hipbot.metrics.d2g, config.goal_tolerance);
+  EXPECT_EQ(hipbot.metrics.plans, hipbot.metrics.steps);
+  EXPECT_EQ(hipbot.metrics.plan_fallbacks, 0);
+  ASSERT_EQ(static_cast<int>(hipbot.trajectory.size()), hipbot.metrics.steps + 1);
+  EXPECT_LT((hipbot.trajectory.back().tcp - hipbot.target).norm(), config.goal_tolerance + 1e-12);
+  const PandaEpisodeResult again = run("hipbot");
+  ASSERT_EQ(again.trajectory.size(), hipbot.trajectory.size());
+  for (size_t k = 0; k < hipbot.trajectory.size(); ++k) ASSERT_EQ(again.trajectory[k].q, hipbot.trajectory[k].q) << k;
+  const PandaEpisodeResult rmpflow = run("rmpflow");
+  EXPECT_EQ(rmpflow.metrics.plans, rmpflow.metrics.steps);
 }
 
 }  // namespace
