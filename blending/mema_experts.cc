@@ -123,8 +123,13 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const envs::DualArmKinemati
       }
       return rmp;
     }
-    default:
+    default: {
+      const int curl = i - static_cast<int>(MemaExpert::kFirstCurl);
+      if (curl >= 0 && curl < 4) {
+        add_tcp_curl(curl, kinematics.tcp(arm), scene.references[arm].position, qd, unit, params_.curl, rmp);
+      }
       return rmp;
+    }
   }
 }
 

@@ -13,6 +13,8 @@
 //   7 posture           a weak spring of the same joints towards the ready pose: the arms and the
 //                       torso are redundant for tracking a point, and without it the null-space
 //                       motion drifts into postures from which tracking is lost
+//   8-11 curls          on j's TCP, in the normal space of the direction to its reference (as
+//                       the Panda's): the way around the obstacle that a fixed blend cancels
 // Agent j's RMP is sum_i beta_ij RMP_ij; the agents combine by agent_blend.h (the argmin
 // (sum_j M_j)^+ sum_j f_j by default, or the paper's sum_j M_j^+ f_j).
 
@@ -26,9 +28,10 @@
 
 namespace hipbot::blending {
 
-inline constexpr int kMemaExperts = 8;
+inline constexpr int kMemaExperts = 12;
 enum class MemaExpert {
-  kJointLimits = 0, kVelocityLimits, kTracking, kObstacle, kOtherArm, kTorsoAndSelf, kDamper, kPosture
+  kJointLimits = 0, kVelocityLimits, kTracking, kObstacle, kOtherArm, kTorsoAndSelf, kDamper, kPosture,
+  kFirstCurl
 };
 
 // What the experts see: each arm's reference now, and the obstacle.
@@ -50,6 +53,7 @@ struct MemaExpertParams {
   // The damper's metric on the torso joint: turning the torso moves both arms at a long lever,
   // and a torso as free as a wrist lets one agent swing the other away from its reference.
   double torso_damper_metric = 2.0;
+  experts::CurlParams curl{20.0, 2.0, 1.0};
   double posture_metric = 0.2;
   double posture_gain = 4.0;      // 1/s^2, with critical damping
   double collision_cutoff = 0.3;  // m; farther pairs are left out

@@ -108,27 +108,7 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
       return rmp;
     default: {
       const int curl = i - static_cast<int>(PandaExpert::kFirstCurl);
-      if (curl < 0 || curl >= 4) return rmp;
-      const PointKinematics& tcp = kinematics.tcp();
-      const Eigen::Vector3d to_target = (scene.target - tcp.position) / unit;
-      const double distance = to_target.norm();
-      if (distance == 0.0) return rmp;
-      const Eigen::Vector3d e = to_target / distance;
-      // Two unit vectors spanning the plane normal to e (the reaching potential's gradient).
-      const Eigen::Vector3d helper = std::abs(e.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-      const Eigen::Vector3d n1 = e.cross(helper).normalized();
-      const Eigen::Vector3d n2 = e.cross(n1);
-      const Eigen::Vector3d n = (curl < 2 ? n1 : n2) * (curl % 2 == 0 ? 1.0 : -1.0);
-      TaskState task;
-      task.x.resize(1);
-      task.xdot.resize(1);
-      task.J.resize(1, kDof);
-      task.Jdot_qdot.resize(1);
-      task.x[0] = 0.0;
-      task.J = n.transpose() * tcp.jacobian / unit;
-      task.xdot[0] = n.dot(tcp.jacobian * qd) / unit;
-      task.Jdot_qdot[0] = n.dot(tcp.jdot_qdot) / unit;
-      experts::add_pullback(task, experts::curl(distance, task.xdot[0], params_.curl), 1.0, rmp);
+      if (curl >= 0 && curl < 4) add_tcp_curl(curl, kinematics.tcp(), scene.target, qd, unit, params_.curl, rmp);
       return rmp;
     }
   }

@@ -62,7 +62,7 @@ BENCHMARK(BM_HipbotPlanPanda3)->Unit(benchmark::kMillisecond);
 void BM_HipbiPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbi", 50); }
 BENCHMARK(BM_HipbiPlanPanda3)->Unit(benchmark::kMillisecond);
 
-// The MEMA world: the 8 x 2 cost matrix (16 rollouts of h = 10, each stepping both agents'
+// The MEMA world: the 12 x 2 cost matrix (24 rollouts of h = 10, each stepping both agents'
 // blends) and the UOT plan on it.
 void BM_HipbotPlanMema(benchmark::State& state) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
