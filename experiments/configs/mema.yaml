@@ -2,7 +2,7 @@
 # circles that nearly touch, past a moving obstacle (envs/mema_world.h). RMPflow (fixed blend)
 # against HiPBOT (h = 10, n = 12 experts x m = 2 agents), the agents combined by the argmin of the
 # summed energy and, as an ablation, by the paper's sum of natural accelerations. Plans every
-# 5 steps (50 ms): a MEMA plan takes ~25 ms here (BENCHMARKS.md).
+# 5 steps (50 ms): a MEMA plan takes ~19 ms here (BENCHMARKS.md).
 name: mema
 base:
   env: mema
