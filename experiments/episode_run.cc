@@ -209,7 +209,8 @@ std::string metrics_json(const RunSpec& spec, const blending::EpisodeMetrics& m)
 void print_metrics(const RunSpec& spec, const blending::EpisodeMetrics& m, std::ostream& out) {
   const bool metres = spec.env == "panda" || spec.env == "mema";
   const char* unit = metres ? "m" : "px";
-  out << spec.env << (spec.dynamic ? " (dynamic)" : " (static)");
+  out << spec.env;
+  if (spec.env != "mema") out << (spec.dynamic ? " (dynamic)" : " (static)");  // MEMA's obstacle always moves
   if (spec.env == "panda") out << ", " << spec.panda.obstacles << " obstacles";
   out << ", " << spec.method;
   if (spec.method == "hipbot") out << " [" << spec.solver << "]";

@@ -207,6 +207,9 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& error) {
       std::cerr << error.what() << '\n';
       return 2;
+    } catch (const std::exception& error) {  // e.g. a world that cannot be set up
+      std::cerr << "run: " << error.what() << '\n';
+      return 1;
     }
     return 0;
   }
