@@ -213,7 +213,7 @@ def rates(sweep, out):
     groups = defaultdict(list)
     for row in sweep.rows:
         if row["metrics"]["planning_hz"] > 0 and row["metrics"]["method"] != "rmpflow":
-            groups[f"{row['metrics']['env']} {sweep.setup(row)}"].append(row["metrics"]["planning_hz"])
+            groups[f"{row['metrics']['env']} {short_setup(sweep.setup(row))}"].append(row["metrics"]["planning_hz"])
     labels = sorted(groups)
     means = [sum(groups[k]) / len(groups[k]) for k in labels]
     fig, ax = plt.subplots(figsize=(9, 0.45 * len(labels) + 1.5))
@@ -222,7 +222,8 @@ def rates(sweep, out):
     ax.set_xlabel("mean planning rate [Hz] (log)")
     for y, m in enumerate(means):
         ax.text(m, y, f" {m:.3g}", va="center", fontsize=8)
-    ax.set_title(f"{sweep.config.get('name')}: planning rate per method (one thread)")
+    ax.set_title(f"{sweep.config.get('name')}: measured planning rate per method (one thread;\n"
+                 "'A N ms' rows act on a simulated latency of N ms)", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 
