@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "envs/panda_world.h"
 #include "experts/leaf_rmps.h"
 #include "experts/rmp.h"
 
@@ -48,6 +49,25 @@ experts::TaskState pair_state(const PointA& a, const PointB& b, double radii, co
   task.xdot[0] = along / unit;
   task.Jdot_qdot[0] = (n.dot(a.jdot_qdot - b.jdot_qdot) + (relative.squaredNorm() - along * along) / length) / unit;
   return task;
+}
+
+// RMPflow's collision avoidance between a robot sphere (`point`, `radius`) and a moving obstacle
+// sphere, pulled back into `into` when their surfaces are at most `cutoff` apart (farther pairs
+// contribute ~1/x^4 of nothing and are skipped before any Jacobian product).
+template <typename Point, typename Velocity>
+void add_obstacle_avoidance(const Point& point, double radius, const envs::SphereObstacle& obstacle,
+                            const Velocity& qd, double unit, double cutoff,
+                            const experts::CollisionAvoidanceParams& params, experts::ConfigRmp& into) {
+  const Eigen::Vector3d offset = point.position - obstacle.centre;
+  const double length = std::max(offset.norm(), 1e-9);
+  const double distance = length - radius - obstacle.radius;
+  if (distance > cutoff) return;
+  const Eigen::Vector3d n = offset / length;
+  const Eigen::Vector3d relative = point.jacobian * qd - obstacle.velocity;
+  const double along = n.dot(relative);
+  const experts::TaskState task = distance_state(distance, n, point, qd, obstacle.velocity,
+                                                 (relative.squaredNorm() - along * along) / length, unit);
+  experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], params), 1.0, into);
 }
 
 // Curl expert `curl` (0..3) on a tool point moving towards `target`: RMPflow's curl on the 1-D

@@ -14,11 +14,19 @@ using experts::ConfigRmp;
 
 constexpr int kDof = envs::kDualArmDof;
 
+constexpr std::array<int, 1> kTorso{0};
+
+std::array<int, envs::kPandaDof> arm_joints(int arm) {
+  std::array<int, envs::kPandaDof> joints{};
+  for (int k = 0; k < envs::kPandaDof; ++k) joints[k] = envs::arm_offset(arm) + k;
+  return joints;
+}
+
 // Agent `arm`'s joints: the torso and its seven.
 std::array<int, 1 + envs::kPandaDof> joints_of(int arm) {
   std::array<int, 1 + envs::kPandaDof> joints{};
-  joints[0] = 0;
-  for (int k = 0; k < envs::kPandaDof; ++k) joints[k + 1] = envs::arm_offset(arm) + k;
+  const std::array<int, envs::kPandaDof> own = arm_joints(arm);
+  std::copy(own.begin(), own.end(), joints.begin() + 1);
   return joints;
 }
 
@@ -60,22 +68,12 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const envs::DualArmKinemati
       experts::add_pullback(task, experts::goal_attractor(task.x, task.xdot, params_.tracking), 1.0, rmp);
       return rmp;
     }
-    case static_cast<int>(MemaExpert::kObstacle): {
-      const envs::SphereObstacle& o = scene.obstacle;
+    case static_cast<int>(MemaExpert::kObstacle):
       for (size_t s = 0; s < spheres.size(); ++s) {
         if (links[s].link == 0) continue;
-        const Eigen::Vector3d offset = spheres[s].position - o.centre;
-        const double length = std::max(offset.norm(), 1e-9);
-        const double distance = length - links[s].radius - o.radius;
-        if (distance > cutoff) continue;
-        const Eigen::Vector3d n = offset / length;
-        const Eigen::Vector3d relative = spheres[s].jacobian * qd - o.velocity;
-        const double along = n.dot(relative);
-        add_collision(distance_state(distance, n, spheres[s], qd, o.velocity,
-                                     (relative.squaredNorm() - along * along) / length, unit));
+        add_obstacle_avoidance(spheres[s], links[s].radius, scene.obstacle, qd, unit, cutoff, params_.collision, rmp);
       }
       return rmp;
-    }
     case static_cast<int>(MemaExpert::kOtherArm): {
       const auto& other = kinematics.arm_spheres(1 - arm);
       for (size_t s = 0; s < spheres.size(); ++s) {
@@ -106,14 +104,10 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const envs::DualArmKinemati
       }
       return rmp;
     }
-    case static_cast<int>(MemaExpert::kDamper): {
-      const std::array<int, 1 + envs::kPandaDof> joints = joints_of(arm);
-      add_joint_damper(std::array<int, 1>{0}, qd, {params_.torso_damper_metric, params_.damper.gain}, rmp);
-      add_joint_damper(std::array<int, envs::kPandaDof>{joints[1], joints[2], joints[3], joints[4], joints[5],
-                                                        joints[6], joints[7]},
-                       qd, params_.damper, rmp);
+    case static_cast<int>(MemaExpert::kDamper):
+      add_joint_damper(arm_joints(arm), qd, params_.damper, rmp);
+      add_joint_damper(kTorso, qd, {params_.torso_damper_metric, params_.damper.gain}, rmp);
       return rmp;
-    }
     case static_cast<int>(MemaExpert::kPosture): {
       const DualArmVector ready = model.ready();
       const double damping = 2.0 * std::sqrt(params_.posture_gain);

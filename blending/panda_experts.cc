@@ -58,22 +58,14 @@ ConfigRmp PandaExpertBank::expert_rmp(int i, const PandaKinematics& kinematics, 
       experts::add_pullback(task, experts::goal_attractor(task.x, task.xdot, params_.goal), 1.0, rmp);
       return rmp;
     }
-    case static_cast<int>(PandaExpert::kObstacles): {
+    case static_cast<int>(PandaExpert::kObstacles):
       for (size_t s = 0; s < spheres.size(); ++s) {
         for (const envs::SphereObstacle& obstacle : scene.obstacles) {
-          const Eigen::Vector3d offset = spheres[s].position - obstacle.centre;
-          const double length = std::max(offset.norm(), 1e-9);
-          const double distance = length - model.spheres[s].radius - obstacle.radius;
-          if (distance > params_.collision_cutoff) continue;
-          const Eigen::Vector3d n = offset / length;
-          const Eigen::Vector3d relative = spheres[s].jacobian * qd - obstacle.velocity;
-          const double curvature = (relative.squaredNorm() - std::pow(n.dot(relative), 2)) / length;
-          add_collision(distance_state(distance, n, spheres[s], qd, obstacle.velocity, curvature, unit),
-                        params_.collision, rmp);
+          add_obstacle_avoidance(spheres[s], model.spheres[s].radius, obstacle, qd, unit,
+                                 params_.collision_cutoff, params_.collision, rmp);
         }
       }
       return rmp;
-    }
     case static_cast<int>(PandaExpert::kFloor): {
       for (size_t s = 0; s < spheres.size(); ++s) {
         if (model.spheres[s].link == 0) continue;  // the base stands on the floor
@@ -118,7 +110,7 @@ PandaScene scene_of(const envs::PandaWorld& world) {
   return PandaScene{world.target(), world.obstacles(), world.boxes(), 0.0};
 }
 
-PandaVector PandaExpertBank::action(const Eigen::VectorXd& beta, const PandaKinematics& kinematics,
+PandaVector PandaExpertBank::action(const Eigen::Ref<const Eigen::VectorXd>& beta, const PandaKinematics& kinematics,
                                     const PandaVector& q, const PandaVector& qd, const PandaScene& scene,
                                     experts::ResolveReport* report) const {
   ConfigRmp blended(kDof);

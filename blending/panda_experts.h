@@ -69,7 +69,7 @@ class PandaExpertBank {
                                 const PandaScene& scene) const;
 
   // pinv(sum_i beta_i M_i) (sum_i beta_i f_i), in rad/s^2.
-  envs::PandaVector action(const Eigen::VectorXd& beta, const envs::PandaKinematics& kinematics,
+  envs::PandaVector action(const Eigen::Ref<const Eigen::VectorXd>& beta, const envs::PandaKinematics& kinematics,
                            const envs::PandaVector& q, const envs::PandaVector& qd,
                            const PandaScene& scene, experts::ResolveReport* report = nullptr) const;
 

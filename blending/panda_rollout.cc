@@ -9,7 +9,7 @@ double PandaRolloutEvaluator::clearance(const envs::PandaKinematics& kinematics,
   return envs::robot_clearance(kinematics, scene.boxes, scene.obstacles, scene.floor_z);
 }
 
-double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const {
+double PandaRolloutEvaluator::rollout(const envs::PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const {
   envs::PandaKinematics kinematics = world.kinematics();
   PandaScene scene = scene_of(world);
   const envs::PandaModel& m = kinematics.model();
@@ -40,7 +40,7 @@ Eigen::MatrixXd PandaRolloutEvaluator::cost_matrix(const envs::PandaWorld& world
   return C;
 }
 
-double PandaRolloutEvaluator::blended_cost(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const {
+double PandaRolloutEvaluator::blended_cost(const envs::PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const {
   return rollout(world, beta);
 }
 

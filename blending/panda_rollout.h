@@ -34,13 +34,13 @@ class PandaRolloutEvaluator {
   // n x 1 (n = kPandaExperts), for the world's current state.
   Eigen::MatrixXd cost_matrix(const envs::PandaWorld& world) const;
   // One rollout of the blend with temperatures beta (n), scored the same way.
-  double blended_cost(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const;
+  double blended_cost(const envs::PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
 
   // Smallest clearance of the robot in `kinematics`' last evaluated state (m; negative inside).
   static double clearance(const envs::PandaKinematics& kinematics, const PandaScene& scene);
 
  private:
-  double rollout(const envs::PandaWorld& world, const Eigen::VectorXd& beta) const;
+  double rollout(const envs::PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
 
   const PandaExpertBank& bank_;
   PandaCostParams params_;

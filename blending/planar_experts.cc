@@ -83,7 +83,7 @@ ConfigRmp PlanarExpertBank::expert_rmp(int i, const envs::Vec2& q_px, const envs
   }
 }
 
-envs::Vec2 PlanarExpertBank::action(const Eigen::VectorXd& beta, const envs::Vec2& q,
+envs::Vec2 PlanarExpertBank::action(const Eigen::Ref<const Eigen::VectorXd>& beta, const envs::Vec2& q,
                                     const envs::Vec2& qdot, const envs::Vec2& goal,
                                     const std::vector<envs::PlanarObstacle>& obstacles,
                                     double robot_radius, experts::ResolveReport* report) const {

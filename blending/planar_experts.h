@@ -45,7 +45,7 @@ class PlanarExpertBank {
 
   // Blended action (px/s^2) for temperatures beta (one per expert): pinv(sum beta_i M_i)
   // (sum beta_i f_i), the product of experts of one agent.
-  envs::Vec2 action(const Eigen::VectorXd& beta, const envs::Vec2& q, const envs::Vec2& qdot,
+  envs::Vec2 action(const Eigen::Ref<const Eigen::VectorXd>& beta, const envs::Vec2& q, const envs::Vec2& qdot,
                     const envs::Vec2& goal, const std::vector<envs::PlanarObstacle>& obstacles,
                     double robot_radius, experts::ResolveReport* report = nullptr) const;
 

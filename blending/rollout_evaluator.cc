@@ -83,7 +83,7 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
 
 double PlanarRolloutEvaluator::blended_cost(const PlanningState& state,
                                             const Eigen::MatrixXd& beta) const {
-  const Eigen::VectorXd column = beta.col(0);
+  const auto column = beta.col(0);  // a view: no copy
   return rollout_cost(state, [&](const envs::Vec2& q, const envs::Vec2& qdot,
                                  const std::vector<envs::PlanarObstacle>& obstacles) {
     return bank_.action(column, q, qdot, state.goal, obstacles, world_.robot_radius);

@@ -160,7 +160,7 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
   // would touch the arm at the start (5 cm margin) or come within 10 cm of the target; the
   // scatter around the segment widens with the attempts, so that a scene always has its count.
   const auto& arm = world.kinematics().spheres();
-  auto clear_of_arm = [&](const SphereObstacle& o) {
+  auto well_placed = [&](const SphereObstacle& o) {
     if ((o.centre - target).norm() < o.radius + 0.1) return false;
     for (size_t s = 0; s < arm.size(); ++s) {
       if ((arm[s].position - o.centre).norm() < model.spheres[s].radius + o.radius + 0.05) return false;
@@ -178,7 +178,7 @@ PandaWorld make_panda_box_world(const PandaModel& model, const PandaWorldConfig&
       const double scatter = 0.08 * (1.0 + attempt / 100.0);
       o.centre = start + along(rng) * (target - start) +
                  scatter * Eigen::Vector3d(jitter(rng), jitter(rng), std::abs(jitter(rng)));
-      if (clear_of_arm(o)) break;
+      if (well_placed(o)) break;
     }
     if (attempt == kAttempts) {
       throw std::runtime_error("panda world: no place for obstacle " + std::to_string(k) + " of seed " +
