@@ -27,6 +27,7 @@ hipbot_test(experiments_test
   experiments/solver_comparison_test.cc
   experiments/run_config_test.cc
   experiments/sweep_test.cc
+  experiments/episode_run_test.cc
 )
 target_compile_definitions(experiments_test PRIVATE HIPBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(experiments_test PRIVATE hipbot::experiments nlohmann_json::nlohmann_json)
@@ -36,6 +37,11 @@ set(HIPBOT_CLI $<TARGET_FILE:hipbot>)
 add_test(NAME cli_solvers_listing COMMAND ${HIPBOT_CLI} solvers --json)
 set_tests_properties(cli_solvers_listing PROPERTIES
   PASS_REGULAR_EXPRESSION "\"name\":\"sinkhorn_unbalanced\"")
+# A world that cannot be set up is a message and exit code 1, not a crash.
+add_test(NAME cli_run_unplaceable_panda_scene
+         COMMAND ${HIPBOT_CLI} run --config ${CMAKE_CURRENT_SOURCE_DIR}/data/panda_unplaceable.yaml)
+set_tests_properties(cli_run_unplaceable_panda_scene PROPERTIES
+  PASS_REGULAR_EXPRESSION "run: panda world: no place for obstacle 0")
 add_test(NAME cli_solve_file COMMAND ${HIPBOT_CLI} solve ${CMAKE_CURRENT_SOURCE_DIR}/data/blend_8x1.json)
 set_tests_properties(cli_solve_file PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"converged\"")
 add_test(NAME cli_invalid_input_exits_2

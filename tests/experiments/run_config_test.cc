@@ -83,6 +83,13 @@ TEST(RunConfig, BadFilesNameTheKeyAndChangeNothing) {
       {"planner_time_limit_ms: 0", "planner_time_limit_ms"},
       {"maze: {min_radius: 30, max_radius: 20}", "maze.max_radius"},
       {"episode: {latency: {model: sometimes}}", "episode.latency.model"},
+      {"panda: {obstacles: 99}", "panda.obstacles"},
+      {"panda: {dynamic_motion: fast}", "panda.dynamic_motion"},
+      {"panda: {cost: {rollout_dt: 0}}", "panda.cost.rollout_dt"},
+      {"panda: {experts: {collision: {epsilon: -1}}}", "panda.experts.collision.epsilon"},
+      {"mema: {combination: mean}", "mema.combination"},
+      {"mema: {reference_radius: 0}", "mema.reference_radius"},
+      {"mema: {cost: {trackng_weight: 1}}", "mema.cost.trackng_weight"},
       {"world: {dt: [1, 2", "config"},                  // malformed YAML
   };
   for (const Case& c : cases) {
