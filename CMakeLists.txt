@@ -63,8 +63,8 @@ endfunction()
 
 add_subdirectory(solvers)
 add_subdirectory(experts)
-add_subdirectory(envs)
 add_subdirectory(blending)
+add_subdirectory(envs)
 add_subdirectory(experiments)
 
 if(HIPBOT_BUILD_TESTS)

@@ -7,7 +7,7 @@ hipbot_module(experiments
     episode_run.cc
     run_config.cc
     sweep.cc
-  PUBLIC_DEPS hipbot::solvers hipbot::blending
+  PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs_planar hipbot::envs_panda hipbot::envs_mema
   PRIVATE_DEPS yaml-cpp
 )
 # nlohmann's JSON is part of the sweep API (experiments/sweep.h).

@@ -64,7 +64,7 @@ std::ofstream open_trajectory(const std::string& path) {
   return out;
 }
 
-void write_planar_trajectory(const blending::EpisodeResult& result, const std::string& path) {
+void write_planar_trajectory(const envs::EpisodeResult& result, const std::string& path) {
   std::ofstream out = open_trajectory(path);
   // The world, as comment lines that scripts/plot_trajectory.py reads.
   out << "# start " << result.start.x() << ' ' << result.start.y() << '\n'
@@ -88,7 +88,7 @@ void write_planar_trajectory(const blending::EpisodeResult& result, const std::s
   }
 }
 
-void write_panda_trajectory(const blending::PandaEpisodeResult& result, const std::string& path) {
+void write_panda_trajectory(const envs::PandaEpisodeResult& result, const std::string& path) {
   std::ofstream out = open_trajectory(path);
   out << "# target " << result.target.transpose() << '\n';
   out << "step,q1,q2,q3,q4,q5,q6,q7,tcp_x,tcp_y,tcp_z,obstacles\n";
@@ -117,11 +117,11 @@ blending::EpisodeMetrics run_planar(const RunSpec& spec, blending::Blender& blen
     config.world.obstacle_accel_noise = spec.dynamic ? spec.obstacle_accel : 0.0;
     return envs::make_maze_world(config, spec.seed);
   }();
-  const blending::PlanarExpertBank bank(spec.experts);
-  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), spec.cost);
+  const envs::PlanarExpertBank bank(spec.experts);
+  const envs::PlanarRolloutEvaluator evaluator(bank, world.config(), spec.cost);
   blending::EpisodeOptions options = spec.episode;
   options.record_trajectory = !spec.trajectory_csv.empty();
-  const blending::EpisodeResult result = blending::run_episode(world, bank, evaluator, blender, options);
+  const envs::EpisodeResult result = envs::run_episode(world, bank, evaluator, blender, options);
   if (options.record_trajectory) write_planar_trajectory(result, spec.trajectory_csv);
   return result.metrics;
 }
@@ -130,19 +130,19 @@ blending::EpisodeMetrics run_panda(const RunSpec& spec, blending::Blender& blend
   envs::PandaWorldConfig config = spec.panda;
   config.motion = spec.dynamic ? spec.panda_dynamic_motion : envs::ObstacleMotion::kStatic;
   const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, spec.seed);
-  const blending::PandaExpertBank bank(spec.panda_experts);
-  blending::PandaCostParams cost = spec.panda_cost;
+  const envs::PandaExpertBank bank(spec.panda_experts);
+  envs::PandaCostParams cost = spec.panda_cost;
   cost.horizon = spec.cost.horizon;
-  const blending::PandaRolloutEvaluator evaluator(bank, cost);
+  const envs::PandaRolloutEvaluator evaluator(bank, cost);
   blending::EpisodeOptions options = spec.episode;
   options.record_trajectory = !spec.trajectory_csv.empty();
-  const blending::PandaEpisodeResult result =
-      blending::run_panda_episode(world, bank, evaluator, blender, options);
+  const envs::PandaEpisodeResult result =
+      envs::run_panda_episode(world, bank, evaluator, blender, options);
   if (options.record_trajectory) write_panda_trajectory(result, spec.trajectory_csv);
   return result.metrics;
 }
 
-void write_mema_trajectory(const blending::MemaEpisodeResult& result, const std::string& path) {
+void write_mema_trajectory(const envs::MemaEpisodeResult& result, const std::string& path) {
   std::ofstream out = open_trajectory(path);
   out << "time,tracking_error_left,tracking_error_right,torso,collision\n";
   for (const auto& p : result.trajectory) {
@@ -153,13 +153,13 @@ void write_mema_trajectory(const blending::MemaEpisodeResult& result, const std:
 
 blending::EpisodeMetrics run_mema(const RunSpec& spec, blending::Blender& blender) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, spec.mema, spec.seed);
-  const blending::MemaExpertBank bank;
-  blending::MemaCostParams cost = spec.mema_cost;
+  const envs::MemaExpertBank bank;
+  envs::MemaCostParams cost = spec.mema_cost;
   cost.horizon = spec.cost.horizon;
-  const blending::MemaRolloutEvaluator evaluator(bank, cost);
+  const envs::MemaRolloutEvaluator evaluator(bank, cost);
   blending::EpisodeOptions options = spec.episode;
   options.record_trajectory = !spec.trajectory_csv.empty();
-  const blending::MemaEpisodeResult result = blending::run_mema_episode(world, bank, evaluator, blender, options);
+  const envs::MemaEpisodeResult result = envs::run_mema_episode(world, bank, evaluator, blender, options);
   if (options.record_trajectory) write_mema_trajectory(result, spec.trajectory_csv);
   return result.metrics;
 }

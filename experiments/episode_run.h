@@ -6,9 +6,9 @@
 #include <iosfwd>
 #include <string>
 
-#include "blending/mema_episode.h"
-#include "blending/panda_episode.h"
-#include "blending/planar_episode.h"
+#include "envs/mema/episode.h"
+#include "envs/panda/episode.h"
+#include "envs/planar/episode.h"
 
 namespace hipbot::experiments {
 
@@ -25,14 +25,14 @@ struct RunSpec {
   envs::PlanarWorldConfig world;
   envs::BoxWorldConfig box;    // its `world` is replaced by the one above
   envs::MazeWorldConfig maze;  // likewise
-  blending::PlanarExpertParams experts;
-  blending::RolloutCostParams cost;  // panda: its horizon only
+  envs::PlanarExpertParams experts;
+  envs::RolloutCostParams cost;  // panda: its horizon only
   envs::PandaWorldConfig panda;      // its motion is set from `dynamic`
   envs::ObstacleMotion panda_dynamic_motion = envs::ObstacleMotion::kConstantVelocity;
-  blending::PandaCostParams panda_cost;  // its horizon is cost.horizon
-  blending::PandaExpertParams panda_experts;
+  envs::PandaCostParams panda_cost;  // its horizon is cost.horizon
+  envs::PandaExpertParams panda_experts;
   envs::MemaWorldConfig mema;
-  blending::MemaCostParams mema_cost;  // its horizon is cost.horizon
+  envs::MemaCostParams mema_cost;  // its horizon is cost.horizon
   blending::BlenderOptions blender;
   blending::EpisodeOptions episode;
   std::string trajectory_csv;  // empty: not written

@@ -258,9 +258,9 @@ void apply_run_config_node(const YAML::Node& root, RunSpec& spec) {
   cost.non_negative("goal_weight", s.cost.goal_weight);
   cost.non_negative("collision_weight", s.cost.collision_weight);
   cost.positive("collision_length", s.cost.collision_length);
-  std::string policy(blending::to_string(s.cost.policy));
+  std::string policy(envs::to_string(s.cost.policy));
   cost.text("policy", policy, {"individual", "emphasised"});
-  s.cost.policy = *blending::rollout_policy_from_string(policy);
+  s.cost.policy = *envs::rollout_policy_from_string(policy);
   cost.positive("emphasis", s.cost.emphasis);
   cost.integer("threads", s.cost.threads, 1, 256);
   cost.finish();

@@ -72,11 +72,11 @@ endif()
 hipbot_test(experts_test experts/rmp_test.cc experts/stability_test.cc)
 target_link_libraries(experts_test PRIVATE hipbot::experts)
 
-hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc envs/dual_arm_test.cc)
-target_link_libraries(envs_test PRIVATE hipbot::envs)
+hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc envs/dual_arm_test.cc
+            envs/closed_loop_test.cc envs/panda_experts_test.cc envs/mema_test.cc)
+target_link_libraries(envs_test PRIVATE hipbot::envs_planar hipbot::envs_mema)
 
-hipbot_test(blending_test blending/closed_loop_test.cc blending/agent_blend_test.cc
-            blending/panda_experts_test.cc blending/mema_test.cc)
+hipbot_test(blending_test blending/agent_blend_test.cc)
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
 # Every shipped experiment file loads and validates.

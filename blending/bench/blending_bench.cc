@@ -2,9 +2,9 @@
 #include <benchmark/benchmark.h>
 
 #include "blending/blenders.h"
-#include "blending/mema_rollout.h"
-#include "blending/panda_rollout.h"
-#include "blending/rollout_evaluator.h"
+#include "envs/mema/rollout.h"
+#include "envs/panda/rollout.h"
+#include "envs/planar/rollout.h"
 
 namespace {
 
@@ -27,12 +27,12 @@ void maze_plan(benchmark::State& state, const char* method, int horizon) {
   envs::MazeWorldConfig config;
   config.obstacles = 20;
   const envs::PlanarWorld world = envs::make_maze_world(config, 3);
-  const blending::PlanarExpertBank bank;
-  blending::RolloutCostParams cost;
+  const envs::PlanarExpertBank bank;
+  envs::RolloutCostParams cost;
   cost.horizon = horizon;
-  const blending::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
-  const blending::PlanningState s = blending::snapshot(world);
-  plan_repeatedly(state, method, blending::PlanarPlanningProblem(evaluator, s));
+  const envs::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
+  const envs::PlanningState s = envs::snapshot(world);
+  plan_repeatedly(state, method, envs::PlanarPlanningProblem(evaluator, s));
 }
 
 void BM_HipbotPlanMaze20(benchmark::State& state) { maze_plan(state, "hipbot", 10); }
@@ -49,11 +49,11 @@ void panda_plan(benchmark::State& state, const char* method, int horizon) {
   config.obstacles = 3;
   config.motion = envs::ObstacleMotion::kConstantVelocity;
   const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), config, 3);
-  const blending::PandaExpertBank bank;
-  blending::PandaCostParams cost;
+  const envs::PandaExpertBank bank;
+  envs::PandaCostParams cost;
   cost.horizon = horizon;
-  const blending::PandaRolloutEvaluator evaluator(bank, cost);
-  plan_repeatedly(state, method, blending::PandaPlanningProblem(evaluator, world));
+  const envs::PandaRolloutEvaluator evaluator(bank, cost);
+  plan_repeatedly(state, method, envs::PandaPlanningProblem(evaluator, world));
 }
 
 void BM_HipbotPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbot", 10); }
@@ -66,9 +66,9 @@ BENCHMARK(BM_HipbiPlanPanda3)->Unit(benchmark::kMillisecond);
 // blends) and the UOT plan on it.
 void BM_HipbotPlanMema(benchmark::State& state) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
-  const blending::MemaExpertBank bank;
-  const blending::MemaRolloutEvaluator evaluator(bank, {});
-  plan_repeatedly(state, "hipbot", blending::MemaPlanningProblem(evaluator, world));
+  const envs::MemaExpertBank bank;
+  const envs::MemaRolloutEvaluator evaluator(bank, {});
+  plan_repeatedly(state, "hipbot", envs::MemaPlanningProblem(evaluator, world));
 }
 BENCHMARK(BM_HipbotPlanMema)->Unit(benchmark::kMillisecond);
 

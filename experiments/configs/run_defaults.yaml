@@ -34,7 +34,7 @@ maze:                    # the maze world
   start_goal_distance: 300.0
   clear_radius: 40.0     # no obstacle this close to the start or the goal
 
-panda:                   # the Panda box-to-box world (envs/panda_world.h); cost.horizon applies
+panda:                   # the Panda box-to-box world (envs/panda/world.h); cost.horizon applies
   dt: 0.01
   max_steps: 2000
   goal_tolerance: 0.03   # TCP to target, m
@@ -42,13 +42,13 @@ panda:                   # the Panda box-to-box world (envs/panda_world.h); cost
   dynamic_motion: constant_velocity  # constant_velocity | mixed (every second one moves)
   obstacle_radius: 0.05
   obstacle_speed: 0.1    # m/s when moving (they bounce off the workspace bounds)
-  cost:                  # the Panda's rollout cost (blending/panda_rollout.h)
+  cost:                  # the Panda's rollout cost (envs/panda/rollout.h)
     goal_weight: 100.0   # w_g per m of TCP distance
     collision_weight: 100.0
     collision_length: 0.02  # l, m
     rollout_dt: 0.05     # s per rollout step (h = 10 looks 0.5 s ahead)
 
-mema:                    # the two-arm MEMA world (envs/mema_world.h); cost.horizon applies
+mema:                    # the two-arm MEMA world (envs/mema/world.h); cost.horizon applies
   dt: 0.01
   max_steps: 1000        # the episode's length: tracking runs for all of it
   reference_offset_y: 0.16  # each reference circle's centre this far left / right of the middle

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "envs/mema_world.h"
+#include "envs/mema/world.h"
 
 namespace hipbot::envs {
 namespace {

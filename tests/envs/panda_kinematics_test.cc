@@ -5,7 +5,7 @@
 #include <fstream>
 #include <random>
 
-#include "envs/panda_kinematics.h"
+#include "envs/panda/kinematics.h"
 
 namespace hipbot::envs {
 namespace {

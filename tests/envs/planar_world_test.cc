@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "envs/planar_world.h"
+#include "envs/planar/world.h"
 
 namespace hipbot::envs {
 namespace {

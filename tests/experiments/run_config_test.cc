@@ -59,7 +59,7 @@ TEST(RunConfig, ValuesApply) {
   EXPECT_EQ(spec.env, "maze");
   EXPECT_EQ(spec.maze.obstacles, 20);
   EXPECT_EQ(spec.cost.horizon, 15);
-  EXPECT_EQ(spec.cost.policy, blending::RolloutPolicy::kEmphasised);
+  EXPECT_EQ(spec.cost.policy, envs::RolloutPolicy::kEmphasised);
   EXPECT_EQ(spec.episode.mode, blending::ExecutionMode::kAsyncSim);
   EXPECT_EQ(spec.episode.latency.kind, blending::LatencyModel::Kind::kFixed);
   EXPECT_DOUBLE_EQ(spec.episode.latency.fixed_s, 0.5);

@@ -1,0 +1,72 @@
+#include "envs/mema/episode.h"
+
+namespace hipbot::envs {
+namespace {
+
+// The MEMA world as control_loop.h's Plant; accumulates tracking errors and collision steps.
+class MemaPlant {
+ public:
+  using Snapshot = MemaWorld;
+
+  MemaPlant(MemaWorld& world, const MemaExpertBank& bank, const MemaRolloutEvaluator& evaluator,
+            const blending::EpisodeOptions& options, MemaEpisodeResult& result)
+      : world_(world), bank_(bank), evaluator_(evaluator), options_(options), result_(result) {
+    record(false);
+  }
+
+  Snapshot snapshot() const { return world_; }
+  Eigen::MatrixXd plan(blending::Blender& blender, const Snapshot& world, const Eigen::MatrixXd& current) const {
+    return blender.plan(MemaPlanningProblem(evaluator_, world), current);
+  }
+  void advance(const Eigen::MatrixXd& beta) {
+    world_.step(bank_.action(beta, world_.kinematics(), world_.q(), world_.qd(), scene_of(world_),
+                             evaluator_.params().combination));
+    const bool collision = world_.in_collision();
+    if (collision) ++result_.metrics.collisions;
+    for (int arm = 0; arm < kArms; ++arm) error_sum_[arm] += world_.tracking_error(arm);
+    record(collision);
+  }
+  bool finished() const { return world_.out_of_steps(); }
+  int step() const { return world_.steps(); }
+  double dt() const { return world_.config().dt; }
+
+  void finish() {
+    blending::EpisodeMetrics& m = result_.metrics;
+    const int steps = std::max(world_.steps(), 1);
+    m.tracking_error = {error_sum_[0] / steps, error_sum_[1] / steps};
+    m.d2g = 0.5 * (m.tracking_error[0] + m.tracking_error[1]);
+    m.safe = m.collisions == 0;
+    m.reached = m.tracking_error[0] <= world_.config().tracking_tolerance &&
+                m.tracking_error[1] <= world_.config().tracking_tolerance;
+    m.success = m.safe && m.reached;
+    m.steps = world_.steps();
+  }
+
+ private:
+  void record(bool collision) {
+    if (!options_.record_trajectory) return;
+    result_.trajectory.push_back(
+        {world_.time(), {world_.tracking_error(0), world_.tracking_error(1)}, world_.q()[0], collision});
+  }
+
+  MemaWorld& world_;
+  const MemaExpertBank& bank_;
+  const MemaRolloutEvaluator& evaluator_;
+  const blending::EpisodeOptions& options_;
+  MemaEpisodeResult& result_;
+  std::array<double, kArms> error_sum_{0.0, 0.0};
+};
+
+}  // namespace
+
+MemaEpisodeResult run_mema_episode(MemaWorld world, const MemaExpertBank& bank,
+                                   const MemaRolloutEvaluator& evaluator, blending::Blender& blender,
+                                   const blending::EpisodeOptions& options) {
+  MemaEpisodeResult result;
+  MemaPlant plant(world, bank, evaluator, options, result);
+  blending::run_control_loop(plant, blender, options, Eigen::MatrixXd::Ones(kMemaExperts, kArms), result.metrics);
+  plant.finish();
+  return result;
+}
+
+}  // namespace hipbot::envs

@@ -1,0 +1,35 @@
+#pragma once
+// The episode runner of the MEMA world: the controller loop of control_loop.h on a MemaWorld for
+// its whole duration, acting with the MEMA expert bank's two-agent blend and planning on
+// MemaRolloutEvaluator. Metrics: collisions, SAFE, each agent's mean tracking error
+// (blending::EpisodeMetrics::tracking_error), d2g = the mean of both, success = safe and both means within
+// the world's tracking tolerance, planning rate.
+
+#include <array>
+#include <vector>
+
+#include "blending/blenders.h"
+#include "blending/control_loop.h"
+#include "envs/mema/experts.h"
+#include "envs/mema/rollout.h"
+#include "envs/mema/world.h"
+
+namespace hipbot::envs {
+
+struct MemaTrajectoryPoint {
+  double time;
+  std::array<double, kArms> tracking_error;  // m
+  double torso;                                    // rad
+  bool collision;
+};
+
+struct MemaEpisodeResult {
+  blending::EpisodeMetrics metrics;
+  std::vector<MemaTrajectoryPoint> trajectory;  // with blending::EpisodeOptions::record_trajectory
+};
+
+MemaEpisodeResult run_mema_episode(MemaWorld world, const MemaExpertBank& bank,
+                                   const MemaRolloutEvaluator& evaluator, blending::Blender& blender,
+                                   const blending::EpisodeOptions& options);
+
+}  // namespace hipbot::envs

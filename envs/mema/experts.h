@@ -1,0 +1,84 @@
+#pragma once
+// The experts of the MEMA world (envs/mema/world.h): the same n = kMemaExperts experts for each
+// agent (arm) j, each a configuration-space RMP of all 15 joints:
+//   0 joint limits      barriers on agent j's arm joints and the torso joint
+//   1 velocity limits   the same joints
+//   2 tracking          RMPflow's goal attractor on j's TCP towards its moving reference, in the
+//                       reference's frame (x = tcp - ref, xdot = tcp velocity - ref velocity)
+//   3 obstacle          j's spheres against the obstacle sphere (through its velocity)
+//   4 other arm         j's spheres against the other arm's (J_a - J_b: it moves both arms)
+//   5 torso and self    j's spheres (links from 3) against the torso, and j's own
+//                       self-collision pairs
+//   6 damper            j's arm joints and (heavier) the torso joint
+//   7 posture           a weak spring of the same joints towards the ready pose: the arms and the
+//                       torso are redundant for tracking a point, and without it the null-space
+//                       motion drifts into postures from which tracking is lost
+//   8-11 curls          on j's TCP, in the normal space of the direction to its reference (as
+//                       the Panda's): the way around the obstacle that a fixed blend cancels
+// Agent j's RMP is sum_i beta_ij RMP_ij; the agents combine by agent_blend.h (the argmin
+// (sum_j M_j)^+ sum_j f_j by default, or the paper's sum_j M_j^+ f_j).
+
+#include <Eigen/Core>
+#include <array>
+
+#include "blending/agent_blend.h"
+#include "envs/mema/world.h"
+#include "experts/leaf_rmps.h"
+#include "experts/rmp.h"
+
+namespace hipbot::envs {
+
+inline constexpr int kMemaExperts = 12;
+enum class MemaExpert {
+  kJointLimits = 0, kVelocityLimits, kTracking, kObstacle, kOtherArm, kTorsoAndSelf, kDamper, kPosture,
+  kFirstCurl
+};
+
+// What the experts see: each arm's reference now, and the obstacle.
+struct MemaScene {
+  std::array<Reference, kArms> references;
+  SphereObstacle obstacle;
+};
+MemaScene scene_of(const MemaWorld& world);
+
+struct MemaExpertParams {
+  double length_unit = 0.1;       // m per internal unit
+  double joint_limit_unit = 0.1;  // rad per internal unit
+  experts::GoalAttractorParams tracking{10.0, 1.0, 1.0, 1.0, 10.0, 2.0};
+  experts::CollisionAvoidanceParams collision;
+  experts::CollisionAvoidanceParams joint_limit;
+  double velocity_limit_metric = 0.5;
+  double velocity_limit_gain = 10.0;
+  experts::DamperParams damper;
+  // The damper's metric on the torso joint: turning the torso moves both arms at a long lever,
+  // and a torso as free as a wrist lets one agent swing the other away from its reference.
+  double torso_damper_metric = 2.0;
+  experts::CurlParams curl{20.0, 2.0, 1.0};
+  double posture_metric = 0.2;
+  double posture_gain = 4.0;      // 1/s^2, with critical damping
+  double collision_cutoff = 0.3;  // m; farther pairs are left out
+};
+
+class MemaExpertBank {
+ public:
+  explicit MemaExpertBank(MemaExpertParams params = {}) : params_(params) {}
+  const MemaExpertParams& params() const { return params_; }
+
+  // Expert i of agent `arm` (beta = 1) at the state `kinematics` was last evaluated at.
+  experts::ConfigRmp expert_rmp(int i, int arm, const DualArmKinematics& kinematics,
+                                const DualArmVector& q, const DualArmVector& qd,
+                                const MemaScene& scene) const;
+  // sum_i beta_i RMP_i of agent `arm`.
+  experts::ConfigRmp agent_rmp(const Eigen::Ref<const Eigen::VectorXd>& beta, int arm, const DualArmKinematics& kinematics,
+                               const DualArmVector& q, const DualArmVector& qd,
+                               const MemaScene& scene) const;
+  // The blended action for beta (kMemaExperts x 2), rad/s^2.
+  DualArmVector action(const Eigen::MatrixXd& beta, const DualArmKinematics& kinematics,
+                             const DualArmVector& q, const DualArmVector& qd,
+                             const MemaScene& scene, blending::AgentCombination combination) const;
+
+ private:
+  MemaExpertParams params_;
+};
+
+}  // namespace hipbot::envs

@@ -1,0 +1,62 @@
+#pragma once
+// The HiPBOT planner's cost matrix in the MEMA world (paper eq. cost_matrix with m = 2 agents):
+// entry (i, j) is one rollout of h steps of rollout_dt in which agent j follows expert i alone
+// and the other agent keeps its blend in force, under the world's prediction model (the joint
+// integrator, the obstacle's known bouncing motion, the references' known trajectories), scored
+// for agent j:
+//   C_ij = (1/h) sum_t [ w_t |tcp_j - ref_j(t)| + w_c exp(-max(clearance_j, 0)^2 / (2 l^2)) ],
+// clearance_j from arm_clearance (obstacle, other arm, torso, itself, floor). The agents
+// combine by `combination` in rollouts and in the world alike.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "envs/mema/experts.h"
+#include "blending/planning_problem.h"
+#include "envs/mema/world.h"
+
+namespace hipbot::envs {
+
+struct MemaCostParams {
+  int horizon = 10;
+  double rollout_dt = 0.05;          // s per rollout step
+  double tracking_weight = 100.0;    // w_t per m
+  double collision_weight = 100.0;   // w_c
+  double collision_length = 0.02;    // l, m
+  blending::AgentCombination combination = blending::AgentCombination::kArgmin;
+};
+
+class MemaRolloutEvaluator {
+ public:
+  MemaRolloutEvaluator(const MemaExpertBank& bank, MemaCostParams params) : bank_(bank), params_(params) {}
+  const MemaCostParams& params() const { return params_; }
+
+  // kMemaExperts x 2.
+  Eigen::MatrixXd cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta) const;
+  // Both agents' costs summed, for one rollout of the blend beta (kMemaExperts x 2).
+  double blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta) const;
+
+ private:
+  std::array<double, kArms> rollout(const MemaWorld& world, const Eigen::MatrixXd& beta) const;
+
+  const MemaExpertBank& bank_;
+  MemaCostParams params_;
+};
+
+class MemaPlanningProblem final : public blending::PlanningProblem {
+ public:
+  MemaPlanningProblem(const MemaRolloutEvaluator& evaluator, const MemaWorld& world)
+      : evaluator_(evaluator), world_(world) {}
+  int experts() const override { return kMemaExperts; }
+  int agents() const override { return kArms; }
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const override {
+    return evaluator_.cost_matrix(world_, current_beta);
+  }
+  double blended_cost(const Eigen::MatrixXd& beta) const override { return evaluator_.blended_cost(world_, beta); }
+
+ private:
+  const MemaRolloutEvaluator& evaluator_;
+  const MemaWorld& world_;
+};
+
+}  // namespace hipbot::envs

@@ -1,0 +1,68 @@
+#pragma once
+// The HiPBOT planner's cost matrix in the Panda world (paper eq. cost_matrix, as in 2D): one
+// rollout of h steps of rollout_dt per expert following that expert alone, under the world's
+// prediction model (the clamped joint-space double integrator; obstacles at constant velocity),
+// scored by
+//   C_i = (1/h) sum_t [ w_g |tcp_t - target| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
+// clearance = the smallest distance of the robot's spheres to the floor, the box walls, the
+// obstacles and, as the paper states, to the robot itself (the self-collision pairs).
+// Lengths in m.
+
+#include <Eigen/Core>
+
+#include "envs/panda/experts.h"
+#include "blending/planning_problem.h"
+#include "envs/panda/world.h"
+
+namespace hipbot::envs {
+
+struct PandaCostParams {
+  int horizon = 10;
+  // s per rollout step: the prediction model's step, coarser than the world's (10 ms), so that
+  // h = 10 steps look 0.5 s ahead, as the planar worlds' h = 10 at their dt of 50 ms do.
+  double rollout_dt = 0.05;
+  double goal_weight = 100.0;      // w_g per m (1 per cm)
+  double collision_weight = 100.0; // w_c
+  double collision_length = 0.02;  // l, m
+};
+
+class PandaRolloutEvaluator {
+ public:
+  PandaRolloutEvaluator(const PandaExpertBank& bank, PandaCostParams params)
+      : bank_(bank), params_(params) {}
+
+  // n x 1 (n = kPandaExperts), for the world's current state.
+  Eigen::MatrixXd cost_matrix(const PandaWorld& world) const;
+  // One rollout of the blend with temperatures beta (n), scored the same way.
+  double blended_cost(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
+
+  // Smallest clearance of the robot in `kinematics`' last evaluated state (m; negative inside).
+  static double clearance(const PandaKinematics& kinematics, const PandaScene& scene);
+
+ private:
+  double rollout(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
+
+  const PandaExpertBank& bank_;
+  PandaCostParams params_;
+};
+
+// One planning instant of the Panda world (m = 1 agent); refers to both arguments.
+class PandaPlanningProblem final : public blending::PlanningProblem {
+ public:
+  PandaPlanningProblem(const PandaRolloutEvaluator& evaluator, const PandaWorld& world)
+      : evaluator_(evaluator), world_(world) {}
+  int experts() const override { return kPandaExperts; }
+  int agents() const override { return 1; }
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&) const override {
+    return evaluator_.cost_matrix(world_);
+  }
+  double blended_cost(const Eigen::MatrixXd& beta) const override {
+    return evaluator_.blended_cost(world_, beta.col(0));
+  }
+
+ private:
+  const PandaRolloutEvaluator& evaluator_;
+  const PandaWorld& world_;
+};
+
+}  // namespace hipbot::envs

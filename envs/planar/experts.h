@@ -1,0 +1,62 @@
+#pragma once
+// The experts of the planar worlds (HiPBOT paper section 4.1; parameters from RMPflow and
+// ../docs/feasibility_2d.md): a goal attractor, a damper, two opposing curl experts, and one
+// collision-avoidance expert per obstacle, in that order (n = 4 + K), for one agent (m = 1).
+//
+// Experts work in internal length units of `length_unit` px (RMPflow's gains are tuned for
+// metres-sized tasks; 25 px makes a 200 px start-goal distance 8 units). States and actions
+// crossing this interface are in px and px/s^2.
+
+#include <vector>
+
+#include "envs/planar/world.h"
+#include "experts/leaf_rmps.h"
+#include "experts/rmp.h"
+
+namespace hipbot::envs {
+
+struct PlanarExpertParams {
+  double length_unit = 25.0;  // px per internal unit
+  experts::GoalAttractorParams goal;
+  experts::DamperParams damper;
+  // Curl gain 30 u/s^2 (damping 2): the curl must reach the box's corner within the horizon.
+  // Box world, HiPBOT h = 10, seeds 1-30: gain 20 / 25 / 30 gave 40 / 73 / 100 % success
+  // (`hipbot run --env box --curl-gain G --seed S`), as ../docs/feasibility_2d.md predicts.
+  experts::CurlParams curl{30.0, 2.0, 1.0};
+  experts::CollisionAvoidanceParams collision;
+  double resolve_cutoff = 1e-9;  // relative SVD cutoff of the pseudo-inverse
+};
+
+enum class PlanarExpert { kGoal = 0, kDamper = 1, kCurlLeft = 2, kCurlRight = 3, kFirstObstacle = 4 };
+
+// The configuration-space RMP of every expert at one state, in internal units.
+class PlanarExpertBank {
+ public:
+  explicit PlanarExpertBank(PlanarExpertParams params = {}) : params_(params) {}
+  const PlanarExpertParams& params() const { return params_; }
+
+  int experts(int obstacles) const { return 4 + obstacles; }
+
+  // RMP of expert `i` (beta = 1) at (q, qdot) px, px/s with the obstacles where they are then.
+  experts::ConfigRmp expert_rmp(int i, const Vec2& q, const Vec2& qdot,
+                                const Vec2& goal,
+                                const std::vector<PlanarObstacle>& obstacles,
+                                double robot_radius) const;
+
+  // Blended action (px/s^2) for temperatures beta (one per expert): pinv(sum beta_i M_i)
+  // (sum beta_i f_i), the product of experts of one agent.
+  Vec2 action(const Eigen::Ref<const Eigen::VectorXd>& beta, const Vec2& q, const Vec2& qdot,
+                    const Vec2& goal, const std::vector<PlanarObstacle>& obstacles,
+                    double robot_radius, experts::ResolveReport* report = nullptr) const;
+
+  // Action of expert i alone (px/s^2): its own natural-form acceleration.
+  Vec2 expert_action(int i, const Vec2& q, const Vec2& qdot,
+                           const Vec2& goal,
+                           const std::vector<PlanarObstacle>& obstacles,
+                           double robot_radius) const;
+
+ private:
+  PlanarExpertParams params_;
+};
+
+}  // namespace hipbot::envs

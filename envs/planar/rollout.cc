@@ -1,0 +1,93 @@
+#include "envs/planar/rollout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hipbot::envs {
+
+std::string_view to_string(RolloutPolicy policy) {
+  return policy == RolloutPolicy::kIndividual ? "individual" : "emphasised";
+}
+
+std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text) {
+  if (text == "individual") return RolloutPolicy::kIndividual;
+  if (text == "emphasised") return RolloutPolicy::kEmphasised;
+  return std::nullopt;
+}
+
+PlanningState snapshot(const PlanarWorld& world) {
+  return PlanningState{world.state().q, world.state().qdot, world.goal(), world.obstacles()};
+}
+
+PlanarRolloutEvaluator::PlanarRolloutEvaluator(const PlanarExpertBank& bank,
+                                               PlanarWorldConfig world,
+                                               RolloutCostParams params)
+    : bank_(bank), world_(world), params_(params) {
+  if (params_.threads > 1) pool_ = std::make_unique<blending::ThreadPool>(params_.threads);
+}
+
+template <typename Policy>
+double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&& policy) const {
+  Vec2 q = state.q, qdot = state.qdot;
+  std::vector<PlanarObstacle> predicted = state.obstacles;  // moved in place each step
+  const double dt = world_.dt;
+  const double r = world_.robot_radius;
+  const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
+  double cost = 0.0;
+  for (int t = 1; t <= params_.horizon; ++t) {
+    const Vec2 a = policy(q, qdot, predicted);
+    qdot += a * dt;
+    q += qdot * dt;
+    for (size_t k = 0; k < predicted.size(); ++k) {
+      predicted[k].centre = state.obstacles[k].centre + state.obstacles[k].velocity * (t * dt);
+    }
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const PlanarObstacle& o : predicted) {
+      clearance = std::min(clearance, signed_distance(o, q, Vec2::Zero()).distance - r);
+    }
+    const double clipped = std::max(clearance, 0.0);
+    cost += params_.goal_weight * (q - state.goal).norm() +
+            params_.collision_weight * std::exp(-clipped * clipped * inv_two_l2);
+  }
+  return cost / params_.horizon;
+}
+
+Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
+                                                    const Eigen::MatrixXd& current_beta) const {
+  const int n = experts(state);
+  const double r = world_.robot_radius;
+  Eigen::MatrixXd C(n, 1);
+  auto rollout_of_expert = [&](int i) {
+    if (params_.policy == RolloutPolicy::kIndividual) {
+      C(i, 0) = rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+                                        const std::vector<PlanarObstacle>& obstacles) {
+        return bank_.expert_action(i, q, qdot, state.goal, obstacles, r);
+      });
+    } else {
+      Eigen::VectorXd beta = current_beta.col(0);
+      beta[i] *= params_.emphasis;
+      C(i, 0) = rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+                                        const std::vector<PlanarObstacle>& obstacles) {
+        return bank_.action(beta, q, qdot, state.goal, obstacles, r);
+      });
+    }
+  };
+  if (pool_) {
+    pool_->parallel_for(n, rollout_of_expert);
+  } else {
+    for (int i = 0; i < n; ++i) rollout_of_expert(i);
+  }
+  return C;
+}
+
+double PlanarRolloutEvaluator::blended_cost(const PlanningState& state,
+                                            const Eigen::MatrixXd& beta) const {
+  const auto column = beta.col(0);  // a view: no copy
+  return rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+                                 const std::vector<PlanarObstacle>& obstacles) {
+    return bank_.action(column, q, qdot, state.goal, obstacles, world_.robot_radius);
+  });
+}
+
+}  // namespace hipbot::envs

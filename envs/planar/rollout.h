@@ -1,0 +1,94 @@
+#pragma once
+// The HiPBOT planner's view of the future (paper eq. cost_matrix; design.md section 4).
+//
+// cost_matrix: one rollout of h steps per (expert i, agent j) under the world's prediction model
+// (the robot's own double integrator; obstacles at constant velocity), scored by
+//   C_ij = (1/h) sum_{t=1..h} [ w_g |q_t - goal| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
+// clearance = signed distance of the robot's surface to the nearest obstacle (px). The paper's
+// exp(-SDF^2 / 2l^2) falls again inside an obstacle; clipping at 0 makes penetration cost the
+// full w_c.
+// blended_cost: one rollout of the policy blended with beta, scored by the same terms.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <string>
+#include <vector>
+
+#include "envs/planar/experts.h"
+#include "blending/planning_problem.h"
+#include "blending/thread_pool.h"
+#include "envs/planar/world.h"
+
+namespace hipbot::envs {
+
+enum class RolloutPolicy {
+  kIndividual,  // follow expert i alone (the paper: "shoots individual experts")
+  kEmphasised,  // the current blend with expert i's temperature multiplied by `emphasis`
+};
+std::string_view to_string(RolloutPolicy policy);
+std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text);
+
+struct RolloutCostParams {
+  int horizon = 10;          // h, steps of the world's dt
+  double goal_weight = 1.0;  // w_g, per px
+  double collision_weight = 100.0;  // w_c
+  double collision_length = 20.0;   // l, px
+  RolloutPolicy policy = RolloutPolicy::kIndividual;
+  double emphasis = 10.0;
+  int threads = 1;  // rollouts of different experts run on this many threads
+};
+
+// A snapshot of what the planner sees: the robot's state, the goal, the obstacles now.
+struct PlanningState {
+  Vec2 q, qdot, goal;
+  std::vector<PlanarObstacle> obstacles;
+};
+PlanningState snapshot(const PlanarWorld& world);
+
+class PlanarRolloutEvaluator {
+ public:
+  PlanarRolloutEvaluator(const PlanarExpertBank& bank, PlanarWorldConfig world,
+                         RolloutCostParams params);
+
+  const RolloutCostParams& params() const { return params_; }
+  int experts(const PlanningState& s) const { return bank_.experts(static_cast<int>(s.obstacles.size())); }
+
+  // n x 1 cost matrix (m = 1 agent in the planar worlds). `current_beta` is used by the
+  // kEmphasised policy only.
+  Eigen::MatrixXd cost_matrix(const PlanningState& state, const Eigen::MatrixXd& current_beta) const;
+
+  // Cost of one rollout of the policy blended with beta (n x 1).
+  double blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta) const;
+
+ private:
+  template <typename Policy>
+  double rollout_cost(const PlanningState& state, Policy&& policy) const;
+
+  const PlanarExpertBank& bank_;
+  PlanarWorldConfig world_;
+  RolloutCostParams params_;
+  std::unique_ptr<blending::ThreadPool> pool_;  // only with params_.threads > 1
+};
+
+// One planning instant of a planar world (m = 1 agent); refers to both arguments.
+class PlanarPlanningProblem final : public blending::PlanningProblem {
+ public:
+  PlanarPlanningProblem(const PlanarRolloutEvaluator& evaluator, const PlanningState& state)
+      : evaluator_(evaluator), state_(state) {}
+  int experts() const override { return evaluator_.experts(state_); }
+  int agents() const override { return 1; }
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const override {
+    return evaluator_.cost_matrix(state_, current_beta);
+  }
+  double blended_cost(const Eigen::MatrixXd& beta) const override {
+    return evaluator_.blended_cost(state_, beta);
+  }
+
+ private:
+  const PlanarRolloutEvaluator& evaluator_;
+  const PlanningState& state_;
+};
+
+}  // namespace hipbot::envs

@@ -1,0 +1,252 @@
+// The closed loop in the planar worlds: the paper's box claim on a fixed seed, determinism, and
+// the blenders' contracts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "envs/planar/episode.h"
+#include "solvers/solver_registry.h"
+
+namespace hipbot::envs {
+using namespace hipbot::blending;
+namespace {
+
+struct BoxSetup {
+  envs::PlanarWorld world;
+  PlanarExpertBank bank;
+  PlanarRolloutEvaluator evaluator;
+  BoxSetup(envs::PlanarWorld w, int horizon)
+      : world(std::move(w)), bank(), evaluator(bank, world.config(), [&] {
+          RolloutCostParams p;
+          p.horizon = horizon;
+          return p;
+        }()) {}
+};
+
+EpisodeResult run(const std::string& method, std::uint64_t seed, int horizon,
+                  EpisodeOptions options = {}) {
+  BoxSetup s(envs::make_box_world({}, seed), horizon);
+  BlenderOptions blender_options;
+  blender_options.seed = seed;
+  auto blender = make_blender(method, blender_options);
+  return run_episode(s.world, s.bank, s.evaluator, *blender, options);
+}
+
+TEST(ClosedLoop, BoxRmpflowStopsInFrontAndHipbotGoesAround) {
+  const EpisodeMetrics rmpflow = run("rmpflow", 7, 10).metrics;
+  EXPECT_FALSE(rmpflow.reached);
+  EXPECT_TRUE(rmpflow.safe);
+  EXPECT_GT(rmpflow.d2g, 150.0);  // the local minimum in front of the box (paper: ~199 px)
+  EXPECT_EQ(rmpflow.steps, 500);
+  const EpisodeMetrics hipbot = run("hipbot", 7, 10).metrics;
+  EXPECT_TRUE(hipbot.success) << "d2g " << hipbot.d2g << ", collisions " << hipbot.collisions;
+  EXPECT_LT(hipbot.steps, 300);
+  // A short horizon does not see the corner (paper: HiPBOT h = 5 fails the box).
+  EXPECT_FALSE(run("hipbot", 7, 5).metrics.reached);
+}
+
+TEST(ClosedLoop, SameSeedSameTrajectoryBitForBit) {
+  EpisodeOptions options;
+  options.record_trajectory = true;
+  for (const char* method : {"hipbot", "hipbi"}) {
+    SCOPED_TRACE(method);
+    const EpisodeResult a = run(method, 3, 10, options);
+    const EpisodeResult b = run(method, 3, 10, options);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (size_t k = 0; k < a.trajectory.size(); ++k) {
+      ASSERT_EQ(a.trajectory[k].q, b.trajectory[k].q) << "step " << k;
+      ASSERT_EQ(a.trajectory[k].qdot, b.trajectory[k].qdot) << "step " << k;
+    }
+  }
+}
+
+TEST(ClosedLoop, PointMassCemReproducesTheFixedBetaRolloutCost) {
+  BoxSetup s(envs::make_box_world({}, 5), 25);
+  BlenderOptions options;
+  options.population = 1;
+  options.elites = 1;
+  options.iterations = 2;
+  options.initial_spread = 0.0;
+  options.spread_floor = 0.0;
+  CemBlender cem(options);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  const Eigen::MatrixXd beta = cem.plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
+  EXPECT_LT((beta - Eigen::MatrixXd::Constant(n, 1, 1.0 / n)).cwiseAbs().maxCoeff(), 1e-15);
+  // Scaling an agent's temperatures leaves the action unchanged: 1/n everywhere is RMPflow.
+  const double fixed = s.evaluator.blended_cost(state, Eigen::MatrixXd::Ones(n, 1));
+  EXPECT_NEAR(cem.last_cost(), fixed, 1e-9 * fixed);
+}
+
+TEST(ClosedLoop, AsyncSimAppliesPlansAfterTheirLatency) {
+  EpisodeOptions options;
+  options.mode = ExecutionMode::kAsyncSim;
+  options.latency.kind = LatencyModel::Kind::kFixed;
+  options.latency.fixed_s = 0.5;  // 10 steps of dt = 0.05
+  const EpisodeMetrics m = run("hipbot", 7, 10, options).metrics;
+  EXPECT_EQ(m.plans, (m.steps + 9) / 10) << "one plan per 10 steps while plans are in flight";
+  const EpisodeMetrics sync = run("hipbot", 7, 10).metrics;
+  EXPECT_EQ(sync.plans, sync.steps);
+}
+
+TEST(ClosedLoop, CostMatrixRanksACurlBelowTheStuckGoalExpert) {
+  // After RMPflow has driven into the local minimum, the goal expert's rollout stays pressed to
+  // the face while a curl's rollout slides towards a corner: one curl costs less.
+  BoxSetup s(envs::make_box_world({}, 7), 10);
+  FixedBlender fixed;
+  envs::PlanarWorld world = s.world;
+  for (int k = 0; k < 300; ++k) {
+    world.step(s.bank.action(Eigen::VectorXd::Ones(5), world.state().q, world.state().qdot,
+                             world.goal(), world.obstacles(), world.config().robot_radius));
+  }
+  const PlanningState state = snapshot(world);
+  const Eigen::MatrixXd C = s.evaluator.cost_matrix(state, Eigen::MatrixXd::Ones(5, 1));
+  ASSERT_EQ(C.rows(), 5);
+  EXPECT_TRUE(C.allFinite());
+  const double left = C(static_cast<int>(PlanarExpert::kCurlLeft), 0);
+  const double right = C(static_cast<int>(PlanarExpert::kCurlRight), 0);
+  EXPECT_NE(left, right) << "the start's lateral offset breaks the curls' symmetry";
+  EXPECT_LT(std::min(left, right), C(static_cast<int>(PlanarExpert::kGoal), 0)) << C.transpose();
+}
+
+TEST(ClosedLoop, AsyncRealRunsThePlannerBesideTheWorld) {
+  EpisodeOptions options;
+  options.mode = ExecutionMode::kAsyncReal;
+  options.real_time_factor = 20.0;  // 500 steps of 50 ms in at most 1.25 s
+  const EpisodeMetrics m = run("hipbot", 7, 10, options).metrics;
+  EXPECT_GT(m.plans, 0);
+  EXPECT_LE(m.plans, m.steps + 1);
+  EXPECT_GT(m.planning_hz, 0.0);
+  EXPECT_TRUE(m.safe);
+}
+
+TEST(ClosedLoop, ThreadedRolloutsGiveTheSameCostMatrix) {
+  envs::MazeWorldConfig config;
+  config.obstacles = 20;
+  const envs::PlanarWorld world = envs::make_maze_world(config, 9);
+  const PlanarExpertBank bank;
+  RolloutCostParams serial_params, threaded_params;
+  threaded_params.threads = 2;
+  const PlanarRolloutEvaluator serial(bank, world.config(), serial_params);
+  const PlanarRolloutEvaluator threaded(bank, world.config(), threaded_params);
+  const PlanningState state = snapshot(world);
+  const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(serial.experts(state), 1);
+  for (int repeat = 0; repeat < 20; ++repeat) {
+    ASSERT_EQ(serial.cost_matrix(state, ones), threaded.cost_matrix(state, ones));
+  }
+}
+
+TEST(ClosedLoop, CollisionExpertSeesAnObstacleClosingIn) {
+  // A robot at rest and an obstacle moving towards it: the collision expert must push away, as it
+  // does for a robot moving towards a still obstacle at the same relative velocity.
+  const PlanarExpertBank bank;
+  envs::PlanarObstacle moving;
+  moving.radius = 20.0;
+  moving.centre = envs::Vec2(100.0, 0.0);
+  moving.velocity = envs::Vec2(-50.0, 0.0);
+  envs::PlanarObstacle still = moving;
+  still.velocity = envs::Vec2::Zero();
+  const int collision = static_cast<int>(PlanarExpert::kFirstObstacle);
+  const envs::Vec2 closing = bank.expert_action(collision, envs::Vec2::Zero(), envs::Vec2::Zero(),
+                                                envs::Vec2(0, 100), {moving}, 10.0);
+  const envs::Vec2 approaching = bank.expert_action(collision, envs::Vec2::Zero(), envs::Vec2(50.0, 0.0),
+                                                    envs::Vec2(0, 100), {still}, 10.0);
+  EXPECT_LT(closing.x(), 0.0);
+  EXPECT_LT((closing - approaching).norm(), 1e-9 * approaching.norm());
+}
+
+// The black-box blender only accepts what it evaluated: its beta scores no worse than the beta
+// it started from (the one in force), and the same state gives the same beta.
+TEST(ClosedLoop, BlackboxBlenderImprovesOnItsStart) {
+  BoxSetup s(envs::make_box_world({}, 7), 25);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  for (const char* algorithm : {"bobyqa", "cobyla"}) {
+    SCOPED_TRACE(algorithm);
+    BlenderOptions options;
+    options.blackbox_algorithm = algorithm;
+    auto blender = make_blender("nlopt_blackbox", options);
+    const Eigen::MatrixXd start = Eigen::MatrixXd::Ones(n, 1);
+    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), start);
+    EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kOk) << blender->last_report().message;
+    EXPECT_LE(s.evaluator.blended_cost(state, beta), s.evaluator.blended_cost(state, start));
+    EXPECT_TRUE((beta.array() > 0.0).all() && (beta.array() <= 1.0).all());
+    EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), start), beta);
+  }
+  BlenderOptions bad;
+  bad.blackbox_algorithm = "simplex";
+  EXPECT_THROW(make_blender("nlopt_blackbox", bad), std::invalid_argument);
+}
+
+// A planning budget far below one rollout: every planning blender says its plan was cut short
+// or not made, and an episode counts it.
+TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
+  BoxSetup s(envs::make_box_world({}, 7), 25);
+  const PlanningState state = snapshot(s.world);
+  const int n = s.evaluator.experts(state);
+  for (const char* method : {"hipbot", "hipbi", "nlopt_blackbox"}) {
+    SCOPED_TRACE(method);
+    BlenderOptions options;
+    options.time_limit_s = 1e-7;
+    auto blender = make_blender(method, options);
+    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
+    EXPECT_NE(blender->last_report().outcome, PlanOutcome::kOk);
+    EXPECT_NE(blender->last_report().message.find("time_limit"), std::string::npos)
+        << blender->last_report().message;
+    EXPECT_EQ(beta.rows(), n);
+    EXPECT_TRUE(beta.allFinite());
+  }
+  BlenderOptions hurried;
+  hurried.time_limit_s = 1e-7;
+  auto blender = make_blender("hipbi", hurried);
+  EpisodeOptions episode;
+  s.world = envs::make_box_world({}, 7);
+  const EpisodeMetrics m = run_episode(s.world, s.bank, s.evaluator, *blender, episode).metrics;
+  EXPECT_EQ(m.plans_limited + m.plan_fallbacks, m.plans);
+}
+
+// A solver whose plan underflowed to zero for an agent: the blend would be undefined (M = 0), so
+// the hipbot blender keeps the temperatures in force and says why.
+class ZeroPlanSolver final : public solvers::Solver {
+ public:
+  ZeroPlanSolver() : Solver("test_zero_plan", [] {
+    solvers::Capabilities caps;
+    caps.problem_classes = {solvers::ProblemClass::kUnbalancedEntropic};
+    return caps;
+  }()) {}
+
+ private:
+  void do_solve(const solvers::OtProblem& p, const solvers::SolverOptions&, const solvers::SolveClock&,
+                solvers::OtResult& result) const override {
+    result.plan = Eigen::MatrixXd::Zero(p.rows(), p.cols());
+    result.status = solvers::Status::kConverged;
+    result.message = "all entries underflowed";
+  }
+};
+
+TEST(ClosedLoop, AnAllZeroPlanKeepsTheTemperaturesInForce) {
+  solvers::SolverRegistry::instance().add(std::make_unique<ZeroPlanSolver>());
+  BoxSetup s(envs::make_box_world({}, 7), 10);
+  BlenderOptions options;
+  options.solver = "test_zero_plan";
+  auto blender = make_blender("hipbot", options);
+  const PlanningState state = snapshot(s.world);
+  const Eigen::MatrixXd current = Eigen::MatrixXd::Constant(s.evaluator.experts(state), 1, 0.5);
+  EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), current), current);
+  EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kFellBack);
+  EXPECT_NE(blender->last_report().message.find("no temperature above zero"), std::string::npos);
+}
+
+TEST(ClosedLoop, UnknownBlenderNamesTheField) {
+  BoxSetup s(envs::make_box_world({}, 1), 10);
+  try {
+    make_blender("hipbo", {});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("method: unknown blender 'hipbo'", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hipbot::envs
