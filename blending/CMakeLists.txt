@@ -4,10 +4,17 @@ find_package(Threads REQUIRED)
 hipbot_module(blending
   SOURCES
     agent_blend.cc
-    blenders.cc
+    parameters.cc
+    blender.cc
+    blender_registry.cc
+    builtin_blenders.cc
+    fixed_blender.cc
+    ot_blender.cc
+    cem_blender.cc
     control_loop.cc
+    world.cc
     thread_pool.cc
-  PUBLIC_DEPS hipbot::experts hipbot::solvers Threads::Threads
+  PUBLIC_DEPS hipbot::experts hipbot::solvers Threads::Threads nlohmann_json::nlohmann_json
 )
 if(HIPBOT_HAVE_NLOPT)
   target_sources(hipbot_blending PRIVATE blackbox_blender.cc)

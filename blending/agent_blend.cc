@@ -2,9 +2,8 @@
 
 namespace hipbot::blending {
 
-std::string_view to_string(AgentCombination combination) {
-  return combination == AgentCombination::kArgmin ? "argmin" : "paper_sum";
-}
+const NameTable<AgentCombination> kAgentCombinationNames{{AgentCombination::kArgmin, "argmin"},
+                                                         {AgentCombination::kPaperSum, "paper_sum"}};
 
 experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff) {

@@ -9,12 +9,14 @@
 #include <string_view>
 #include <vector>
 
+#include "blending/parameters.h"
 #include "experts/rmp.h"
 
 namespace hipbot::blending {
 
 enum class AgentCombination { kArgmin, kPaperSum };
-std::string_view to_string(AgentCombination combination);
+extern const NameTable<AgentCombination> kAgentCombinationNames;
+inline std::string_view to_string(AgentCombination combination) { return name_of(kAgentCombinationNames, combination); }
 
 experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff = 1e-9);

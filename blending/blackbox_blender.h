@@ -1,29 +1,39 @@
 #pragma once
-// A third hierarchical baseline beside HiPBOT and HiPBI: no cost matrix and no sampling; z = log
-// beta is optimised directly on blended_cost by a derivative-free NLopt algorithm, BOBYQA
-// (quadratic models, bounds) or COBYLA (linear models), within BlenderOptions'
-// blackbox_evaluations. Bounds z in [blackbox_lower_log, 0]: blended_cost is invariant to
-// scaling the whole of beta, so capping it at 1 loses nothing. All n x m temperatures are
-// variables. Each plan starts from the beta in force.
-// time_limit_s is NLopt's maxtime; hitting it reports PlanOutcome::kLimited.
+// nlopt_blackbox: a third hierarchical baseline beside HiPBOT and HiPBI: no cost matrix and no
+// sampling; z = log beta is optimised directly on blended_cost by a derivative-free NLopt
+// algorithm, BOBYQA (quadratic models, bounds) or COBYLA (linear models), within `evaluations`.
+// Bounds z in [lower_log_beta, 0]: blended_cost is invariant to scaling the whole of beta, so
+// capping it at 1 loses nothing. All n x m temperatures are variables. Each plan starts from the
+// beta in force. The planning budget is NLopt's maxtime; hitting it reports PlanOutcome::kLimited.
+// Built only with NLopt (Debian's libnlopt-dev).
 
-#include "blending/blenders.h"
+#include <memory>
+
+#include "blending/blender_registry.h"
 
 namespace hipbot::blending {
 
+enum class BlackboxAlgorithm { kBobyqa, kCobyla };
+
+struct BlackboxBlenderOptions {
+  BlackboxAlgorithm algorithm = BlackboxAlgorithm::kBobyqa;
+  int evaluations = 90;          // blended_cost calls per plan (hipbi: 30 x 3)
+  double lower_log_beta = -7.0;
+  double initial_step = 1.0;     // NLopt's initial step in z
+};
+
 class BlackboxBlender final : public Blender {
  public:
-  explicit BlackboxBlender(BlenderOptions options);
-  Eigen::MatrixXd plan(const PlanningProblem& problem, const Eigen::MatrixXd& current) override;
-  const PlanReport& last_report() const override { return report_; }
-  double last_cost() const { return last_cost_; }
-  int last_evaluations() const { return last_evaluations_; }
+  BlackboxBlender(BlackboxBlenderOptions options, const BlenderContext& context)
+      : Blender(context), options_(options) {}
 
  private:
-  BlenderOptions options_;
-  double last_cost_ = 0.0;
-  int last_evaluations_ = 0;
-  PlanReport report_;
+  void do_plan(const PlanningProblem& problem, const Eigen::MatrixXd& current,
+               const solvers::SolveClock& clock, PlanResult& result) override;
+
+  BlackboxBlenderOptions options_;
 };
+
+std::unique_ptr<BlenderType> make_blackbox_blender_type();
 
 }  // namespace hipbot::blending

@@ -5,27 +5,14 @@
 
 namespace hipbot::blending {
 
-std::string_view to_string(ExecutionMode mode) {
-  switch (mode) {
-    case ExecutionMode::kSync: return "sync";
-    case ExecutionMode::kAsyncSim: return "async-sim";
-    case ExecutionMode::kAsyncReal: return "async-real";
-  }
-  return "unknown";
-}
-
-std::optional<ExecutionMode> execution_mode_from_string(std::string_view text) {
-  for (auto mode : {ExecutionMode::kSync, ExecutionMode::kAsyncSim, ExecutionMode::kAsyncReal}) {
-    if (to_string(mode) == text) return mode;
-  }
-  return std::nullopt;
-}
+const NameTable<ExecutionMode> kExecutionModeNames{
+    {ExecutionMode::kSync, "sync"}, {ExecutionMode::kAsyncSim, "async-sim"}, {ExecutionMode::kAsyncReal, "async-real"}};
 
 double LatencyModel::latency_s(double measured_s) const {
   switch (kind) {
     case Kind::kMeasured: return measured_s;
     case Kind::kScaled: return measured_s * factor;
-    case Kind::kFixed: return fixed_s;
+    case Kind::kFixed: return fixed_ms * 1e-3;
   }
   return measured_s;
 }
@@ -38,6 +25,40 @@ void summarise_latencies(std::vector<double> latencies, EpisodeMetrics& m) {
   m.latency_mean_ms = mean * 1e3;
   m.latency_p95_ms = latencies[std::min(p95, latencies.size() - 1)] * 1e3;
   m.planning_hz = mean > 0.0 ? 1.0 / mean : 0.0;
+}
+
+
+const Schema<EpisodeOptions>& episode_options_schema() {
+  using E = EpisodeOptions;
+  static const Schema<E> schema = [] {
+    Schema<E> s;
+    s.choice("mode", [](E& e) -> ExecutionMode& { return e.mode; }, kExecutionModeNames,
+             "sync: the world waits for each plan; async-sim: it runs on during a plan's latency; "
+             "async-real: planner thread against the wall clock")
+        .integer<int>("replan_every", [](E& e) -> int& { return e.replan_every; }, 1, 100000, "steps between plans")
+        .number("real_time_factor", [](E& e) -> double& { return e.real_time_factor; }, positive(1e6),
+                "async-real: the world runs this many times faster than real time")
+        .choice("latency.model", [](E& e) -> LatencyModel::Kind& { return e.latency.kind; },
+                NameTable<LatencyModel::Kind>{{LatencyModel::Kind::kMeasured, "measured"},
+                                              {LatencyModel::Kind::kScaled, "scaled"},
+                                              {LatencyModel::Kind::kFixed, "fixed"}},
+                "async-sim: a plan's latency is the measured time, scaled by factor, or fixed_ms")
+        .number("latency.factor", [](E& e) -> double& { return e.latency.factor; }, positive(1e6),
+                "scaled: measured time times this")
+        .number("latency.fixed_ms", [](E& e) -> double& { return e.latency.fixed_ms; }, non_negative(1e7),
+                "fixed: this many ms per plan");
+    return s;
+  }();
+  return schema;
+}
+
+std::vector<std::string> keys_unused_by_mode(const EpisodeOptions& options) {
+  std::vector<std::string> unused;
+  if (options.mode != ExecutionMode::kAsyncSim) {
+    unused.insert(unused.end(), {"latency.model", "latency.factor", "latency.fixed_ms"});
+  }
+  if (options.mode != ExecutionMode::kAsyncReal) unused.push_back("real_time_factor");
+  return unused;
 }
 
 }  // namespace hipbot::blending

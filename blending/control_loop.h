@@ -15,7 +15,7 @@
 // A world enters the loop as a Plant:
 //   using Snapshot = ...;    what the planner sees, copied (the real-time planner thread owns one)
 //   Snapshot snapshot() const;
-//   Eigen::MatrixXd plan(Blender&, const Snapshot&, const Eigen::MatrixXd& current) const;
+//   PlanResult plan(Blender&, const Snapshot&, const Eigen::MatrixXd& current) const;
 //   void advance(const Eigen::MatrixXd& beta);  one dt of the blend beta, recorded
 //   bool finished() const;  int step() const;  double dt() const;
 
@@ -29,18 +29,21 @@
 #include <thread>
 #include <vector>
 
-#include "blending/blenders.h"
+#include <functional>
+
+#include "blending/blender.h"
+#include "blending/parameters.h"
 
 namespace hipbot::blending {
 
 enum class ExecutionMode { kSync, kAsyncSim, kAsyncReal };
-std::string_view to_string(ExecutionMode mode);
-std::optional<ExecutionMode> execution_mode_from_string(std::string_view text);
+extern const NameTable<ExecutionMode> kExecutionModeNames;
+inline std::string_view to_string(ExecutionMode mode) { return name_of(kExecutionModeNames, mode); }
 
 struct LatencyModel {
   enum class Kind { kMeasured, kScaled, kFixed } kind = Kind::kMeasured;
   double factor = 1.0;    // kScaled: measured * factor
-  double fixed_s = 0.0;   // kFixed: this many seconds per plan
+  double fixed_ms = 0.0;  // kFixed: this many milliseconds per plan
   double latency_s(double measured_s) const;
 };
 
@@ -51,6 +54,11 @@ struct EpisodeOptions {
   double real_time_factor = 1.0;  // kAsyncReal: the world runs this many times faster than real time
   bool record_trajectory = false;
 };
+// The `episode` section's keys (record_trajectory is not a config key: --trajectory sets it).
+const Schema<EpisodeOptions>& episode_options_schema();
+// The keys of the `episode` section that `options.mode` does not use (latency.*: async-sim only;
+// real_time_factor: async-real only).
+std::vector<std::string> keys_unused_by_mode(const EpisodeOptions& options);
 
 // Distances in the world's unit (px in the planar worlds, m for the Panda).
 struct EpisodeMetrics {
@@ -73,18 +81,22 @@ struct EpisodeMetrics {
 // Fills the latency fields of `m` from the measured plan times (s).
 void summarise_latencies(std::vector<double> latencies_s, EpisodeMetrics& m);
 
+// Called with every plan as the loop receives it (e.g. to record the OT problems).
+using PlanObserver = std::function<void(const PlanResult&)>;
+
 namespace detail {
 
-inline void count_plan(const PlanReport& report, EpisodeMetrics& m) {
+inline void count_plan(const PlanResult& plan, const PlanObserver& observer, EpisodeMetrics& m) {
   ++m.plans;
-  if (report.outcome == PlanOutcome::kFellBack) ++m.plan_fallbacks;
-  if (report.outcome == PlanOutcome::kLimited) ++m.plans_limited;
+  if (plan.outcome == PlanOutcome::kFellBack) ++m.plan_fallbacks;
+  if (plan.outcome == PlanOutcome::kLimited) ++m.plans_limited;
+  if (observer) observer(plan);
 }
 
 using Clock = std::chrono::steady_clock;
 
 template <typename Plant>
-void run_real_time(Plant& plant, Blender& blender, const EpisodeOptions& options,
+void run_real_time(Plant& plant, Blender& blender, const EpisodeOptions& options, const PlanObserver& observer,
                    Eigen::MatrixXd beta, EpisodeMetrics& m, std::vector<double>& latencies) {
   std::mutex mutex;
   std::condition_variable stepped;
@@ -106,12 +118,12 @@ void run_real_time(Plant& plant, Blender& blender, const EpisodeOptions& options
         last_plan_step = latest_step;
       }
       const auto start = Clock::now();
-      Eigen::MatrixXd planned = plant.plan(blender, *seen, current);
+      PlanResult planned = plant.plan(blender, *seen, current);
       const double measured = std::chrono::duration<double>(Clock::now() - start).count();
       std::lock_guard<std::mutex> lock(mutex);
-      published = std::move(planned);
+      published = planned.beta;
       latencies.push_back(measured);
-      count_plan(blender.last_report(), m);
+      count_plan(planned, observer, m);
     }
   });
   const auto period = std::chrono::duration_cast<Clock::duration>(
@@ -143,13 +155,17 @@ void run_real_time(Plant& plant, Blender& blender, const EpisodeOptions& options
 }  // namespace detail
 
 // Runs `plant` until it is finished, starting from the blend `beta`; fills the planning fields
-// of `m` (plans, outcomes, latencies).
+// of `m` (plans, outcomes, latencies). A blender that does not plan keeps `beta` throughout.
 template <typename Plant>
 void run_control_loop(Plant& plant, Blender& blender, const EpisodeOptions& options,
-                      Eigen::MatrixXd beta, EpisodeMetrics& m) {
+                      Eigen::MatrixXd beta, EpisodeMetrics& m, const PlanObserver& observer = {}) {
   std::vector<double> latencies;
+  if (!blender.plans()) {
+    while (!plant.finished()) plant.advance(beta);
+    return;
+  }
   if (options.mode == ExecutionMode::kAsyncReal) {
-    detail::run_real_time(plant, blender, options, std::move(beta), m, latencies);
+    detail::run_real_time(plant, blender, options, observer, std::move(beta), m, latencies);
     summarise_latencies(std::move(latencies), m);
     return;
   }
@@ -163,18 +179,18 @@ void run_control_loop(Plant& plant, Blender& blender, const EpisodeOptions& opti
     }
     if (!pending && step % options.replan_every == 0) {
       const auto start = detail::Clock::now();
-      Eigen::MatrixXd planned = plant.plan(blender, plant.snapshot(), beta);
+      PlanResult planned = plant.plan(blender, plant.snapshot(), beta);
       const double measured = std::chrono::duration<double>(detail::Clock::now() - start).count();
       latencies.push_back(measured);
-      detail::count_plan(blender.last_report(), m);
+      detail::count_plan(planned, observer, m);
       const int delay =
           options.mode == ExecutionMode::kSync
               ? 0
               : static_cast<int>(std::ceil(options.latency.latency_s(measured) / plant.dt() - 1e-12));
       if (delay <= 0) {
-        beta = std::move(planned);
+        beta = std::move(planned.beta);
       } else {
-        pending = std::move(planned);
+        pending = std::move(planned.beta);
         pending_ready_step = step + delay;
       }
     }

@@ -4,7 +4,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS hipbot_solvers hipbot_experts hipbot_blending hipbot_envs_planar hipbot_envs_panda
-                hipbot_envs_mema hipbot_experiments EXPORT hipbotTargets
+                hipbot_envs_mema hipbot_envs_corridor hipbot_envs hipbot_experiments EXPORT hipbotTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS hipbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,8 @@
-# hipbot::envs — the worlds, one folder each: its world (state, dynamics, obstacles, signed
-# distances), its experts, its rollout cost, its episode. Each folder is its own library.
+# hipbot::envs — the worlds, one folder each (its world, experts, rollout cost, episode and config
+# section: unit.h), each its own library; hipbot_envs registers them all (builtin_worlds.cc).
 add_subdirectory(planar)
 add_subdirectory(panda)
 add_subdirectory(mema)
+add_subdirectory(corridor)
+hipbot_module(envs SOURCES builtin_worlds.cc
+  PUBLIC_DEPS hipbot::envs_planar hipbot::envs_panda hipbot::envs_mema hipbot::envs_corridor)

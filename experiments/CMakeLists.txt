@@ -4,10 +4,10 @@ hipbot_module(experiments
     solve_json.cc
     solver_comparison.cc
     agreement.cc
-    episode_run.cc
-    run_config.cc
+    config_tree.cc
+    run_spec.cc
     sweep.cc
-  PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs_planar hipbot::envs_panda hipbot::envs_mema
+  PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs
   PRIVATE_DEPS yaml-cpp
 )
 # nlohmann's JSON is part of the sweep API (experiments/sweep.h).

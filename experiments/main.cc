@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/agreement.h"
-#include "experiments/episode_run.h"
-#include "experiments/run_config.h"
+#include "experiments/config_tree.h"
+#include "experiments/run_spec.h"
 #include "experiments/sweep.h"
 #include "experiments/solve_json.h"
 #include "experiments/solver_comparison.h"
@@ -83,6 +83,73 @@ int list_solvers(bool as_json) {
   return 0;
 }
 
+nlohmann::json keys_json(const hipbot::blending::SectionSchema& schema) {
+  nlohmann::json keys = nlohmann::json::array();
+  for (const auto& k : schema.keys()) {
+    keys.push_back({{"name", k.name}, {"type", k.type}, {"range", k.range}, {"meaning", k.meaning},
+                    {"default", k.default_value}});
+  }
+  return keys;
+}
+
+void print_keys(const nlohmann::json& keys, const std::string& section) {
+  for (const auto& k : keys) {
+    std::cout << "  " << section << "." << k["name"].get<std::string>() << " = " << k["default"].dump() << "  "
+              << k["range"].get<std::string>() << ": " << k["meaning"].get<std::string>() << '\n';
+  }
+}
+
+int list_worlds(bool as_json) {
+  nlohmann::json listing = nlohmann::json::array();
+  for (const auto* world : hipbot::blending::WorldRegistry::instance().entries()) {
+    const auto& info = world->info();
+    listing.push_back({{"name", info.name}, {"summary", info.summary}, {"length_unit", info.length_unit},
+                       {"agents", info.agents}, {"config_section", info.name},
+                       {"trajectory_columns", info.trajectory_columns}, {"keys", keys_json(world->config())}});
+  }
+  if (as_json) {
+    std::cout << listing.dump() << '\n';
+    return 0;
+  }
+  for (const auto& w : listing) {
+    std::cout << w["name"].get<std::string>() << ": " << w["summary"].get<std::string>() << "\n  unit "
+              << w["length_unit"].get<std::string>() << ", " << w["agents"] << " agent(s), section "
+              << w["config_section"].get<std::string>() << ", trajectory columns";
+    for (const auto& c : w["trajectory_columns"]) std::cout << ' ' << c.get<std::string>();
+    std::cout << '\n';
+    print_keys(w["keys"], w["name"].get<std::string>());
+  }
+  return 0;
+}
+
+int list_blenders(bool as_json) {
+  nlohmann::json listing = nlohmann::json::array();
+  for (const auto* blender : hipbot::blending::BlenderRegistry::instance().entries()) {
+    const auto& info = blender->info();
+    nlohmann::json item{{"name", info.name}, {"summary", info.summary}, {"plans", info.plans},
+                        {"uses_solver", info.uses_solver}, {"config_section", info.name},
+                        {"keys", keys_json(blender->options())}};
+    if (auto problem_class = blender->problem_class(nlohmann::json::object())) {
+      item["problem_class"] = std::string(to_string(*problem_class));
+    }
+    listing.push_back(item);
+  }
+  if (as_json) {
+    std::cout << listing.dump() << '\n';
+    return 0;
+  }
+  for (const auto& b : listing) {
+    std::cout << b["name"].get<std::string>() << ": " << b["summary"].get<std::string>() << "\n  "
+              << (b["plans"].get<bool>() ? "plans" : "does not plan");
+    if (b.contains("problem_class")) {
+      std::cout << ", poses " << b["problem_class"].get<std::string>() << " problems to its solver";
+    }
+    std::cout << '\n';
+    print_keys(b["keys"], b["name"].get<std::string>());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,56 +171,60 @@ int main(int argc, char** argv) {
   auto* compare = app.add_subcommand("compare", "Every solver on a fixed set of seeded problems");
   compare->add_option("--seed", seed, "seed of the random problems");
 
-  hipbot::experiments::RunSpec run_spec;
-  // `run --config FILE` sets the defaults that the other options of `run` then override, so the
-  // file is read before the command line is parsed.
+  // `run`: a config file, then --set key=value in order, then the aliases; one tree, read once.
   std::string config_file;
-  for (int k = 1; k + 1 < argc; ++k) {
-    if (std::string(argv[k]) == "--config") config_file = argv[k + 1];
-  }
-  if (!config_file.empty()) {
-    try {
-      hipbot::experiments::apply_run_config_file(config_file, run_spec);
-    } catch (const hipbot::experiments::ConfigError& error) {
-      std::cerr << error.what() << '\n';
-      return 2;
+  std::vector<std::string> sets;
+  bool run_json = false;
+  std::string trajectory_csv, record_costs_jsonl;
+  auto* run = app.add_subcommand("run", "One episode in a registered world (hipbot worlds)");
+  run->add_option("--config", config_file, "YAML run config (hipbot config --defaults lists every key)");
+  run->add_option("--set", sets, "key=value for any dotted key of the run config (repeatable)");
+  // Aliases of common keys; {env} is the run's world.
+  struct Alias {
+    const char* flag;
+    const char* key;
+    const char* help;
+    bool is_flag = false;
+    std::string value;
+  };
+  std::vector<Alias> aliases{
+      {"--env", "env", "the world"},
+      {"--method", "method", "the blender"},
+      {"--solver", "{method}.solver", "the blender's OT solver (blenders that use one)"},
+      {"--seed", "seed", "world, noise and sampler seed"},
+      {"--horizon", "rollout.horizon", "rollout steps"},
+      {"--mode", "episode.mode", "sync, async-sim or async-real"},
+      {"--replan-every", "episode.replan_every", "steps between plans"},
+      {"--real-time-factor", "episode.real_time_factor", "async-real: world speed over real time"},
+      {"--latency-ms", "episode.latency.fixed_ms", "async-sim: a fixed planning latency (sets latency.model fixed)"},
+      {"--planner-time-limit-ms", "planner_time_limit_ms", "wall-time budget of each plan"},
+      {"--dynamic", "{env}.dynamic", "moving obstacles (worlds that have them)", true},
+      {"--obstacles", "{env}.obstacles", "number of obstacles (worlds that have the key)"},
+      {"--obstacle-speed", "{env}.obstacle_speed", "obstacle speed in the world's length unit per s"},
+      {"--obstacle-accel", "{env}.obstacle_accel", "Brownian obstacle acceleration (maze)"},
+      {"--curl-gain", "{env}.experts.curl.gain", "the curl experts' gain"},
+      {"--threads", "{env}.cost.threads", "rollout threads (planar worlds)"},
+  };
+  for (Alias& alias : aliases) {
+    const std::string help = std::string(alias.help) + " (= --set " + alias.key + ")";
+    if (alias.is_flag) {
+      run->add_flag_callback(alias.flag, [&alias] { alias.value = "true"; }, help);
+    } else {
+      run->add_option(alias.flag, alias.value, help);
     }
   }
-  bool run_json = false;
-  std::string mode(hipbot::blending::to_string(run_spec.episode.mode));
-  double latency_ms = -1.0;
-  double planner_limit_ms = -1.0;
-  int obstacles = -1;
-  auto* run = app.add_subcommand("run", "One episode in a planar, the Panda or the MEMA world");
-  run->add_option("--env", run_spec.env, "box, maze, panda or mema")
-      ->check(CLI::IsMember({"box", "maze", "panda", "mema"}));
-  run->add_flag("--dynamic", run_spec.dynamic, "moving obstacles");
-  run->add_option("--obstacles", obstacles, "maze, panda: number of obstacles")->check(CLI::Range(0, 200));
-  run->add_option("--obstacle-speed", run_spec.obstacle_speed, "px/s when --dynamic")->check(CLI::NonNegativeNumber);
-  run->add_option("--obstacle-accel", run_spec.obstacle_accel, "px/s^2 Brownian acceleration (maze)")->check(CLI::NonNegativeNumber);
-  run->add_option("--method", run_spec.method, "a registered blender: rmpflow, hipbot, hipbi, nlopt_blackbox");
-  run->add_option("--solver", run_spec.solver, "OT solver of hipbot");
-  run->add_option("--horizon", run_spec.cost.horizon, "rollout steps")->check(CLI::Range(1, 1000));
-  run->add_option("--seed", run_spec.seed, "world and sampler seed");
-  run->add_option("--threads", run_spec.cost.threads, "rollout threads")->check(CLI::Range(1, 64));
-  run->add_option("--curl-gain", run_spec.experts.curl.gain, "curl experts' gain, u/s^2")
-      ->check(CLI::NonNegativeNumber);
-  run->add_option("--mode", mode, "sync, async-sim or async-real")
-      ->check(CLI::IsMember({"sync", "async-sim", "async-real"}));
-  run->add_option("--real-time-factor", run_spec.episode.real_time_factor,
-                  "async-real: the world runs this many times faster than real time")
-      ->check(CLI::PositiveNumber);
-  run->add_option("--latency-ms", latency_ms, "async-sim: fixed planning latency (default: measured)")
-      ->check(CLI::NonNegativeNumber);
-  run->add_option("--planner-time-limit-ms", planner_limit_ms,
-                  "wall-time budget of each plan (every blender; default: none)")
-      ->check(CLI::PositiveNumber);
-  run->add_option("--replan-every", run_spec.episode.replan_every, "steps between plans")->check(CLI::Range(1, 1000));
-  run->add_option("--trajectory", run_spec.trajectory_csv, "write the trajectory as CSV");
+  run->add_option("--trajectory", trajectory_csv, "write the trajectory as CSV (columns: hipbot worlds)");
   run->add_flag("--json", run_json, "metrics as one JSON line");
-  run->add_option("--record-costs", run_spec.record_costs_jsonl,
-                  "hipbot: write every plan's OT problem as a hipbot-solve JSON line (for agree)");
-  run->add_option("--config", config_file, "YAML file with defaults for every option (README)");
+  run->add_option("--record-costs", record_costs_jsonl,
+                  "write every plan's OT problem as a hipbot-solve JSON line (for agree)");
+
+  bool worlds_json = false, blenders_json = false, defaults = false;
+  auto* worlds = app.add_subcommand("worlds", "List the registered worlds");
+  worlds->add_flag("--json", worlds_json, "one JSON array on one line");
+  auto* blenders = app.add_subcommand("blenders", "List the registered blenders");
+  blenders->add_flag("--json", blenders_json, "one JSON array on one line");
+  auto* config = app.add_subcommand("config", "The run-config schema");
+  config->add_flag("--defaults", defaults, "print every key at its default (YAML)")->required();
 
   std::string experiment_file, experiment_out, shard = "1/1";
   int jobs = 1;
@@ -190,19 +261,51 @@ int main(int argc, char** argv) {
   }
 
   if (*run) {
-    run_spec.episode.mode = *hipbot::blending::execution_mode_from_string(mode);
-    if (planner_limit_ms > 0.0) run_spec.blender.time_limit_s = planner_limit_ms * 1e-3;
-    if (latency_ms >= 0.0) {
-      run_spec.episode.latency.kind = hipbot::blending::LatencyModel::Kind::kFixed;
-      run_spec.episode.latency.fixed_s = latency_ms * 1e-3;
-    }
-    if (obstacles >= 0) (run_spec.env == "panda" ? run_spec.panda.obstacles : run_spec.maze.obstacles) = obstacles;
+    using hipbot::experiments::ConfigError;
+    hipbot::experiments::RunSpec spec;
     try {
-      const hipbot::blending::EpisodeMetrics metrics = hipbot::experiments::run_spec_episode(run_spec);
+      nlohmann::json tree = config_file.empty() ? nlohmann::json::object()
+                                                : hipbot::experiments::read_yaml_config_file(config_file, "config");
+      auto resolve_placeholders = [&tree](std::string key) {
+        for (const char* name : {"env", "method"}) {
+          const std::string placeholder = std::string("{") + name + "}";
+          const size_t at = key.find(placeholder);
+          if (at == std::string::npos) continue;
+          const hipbot::experiments::RunSpec defaults;
+          const std::string value = tree.contains(name) && tree.at(name).is_string()
+                                        ? tree.at(name).get<std::string>()
+                                        : (std::string(name) == "env" ? defaults.env : defaults.method);
+          key.replace(at, placeholder.size(), value);
+        }
+        return key;
+      };
+      for (const std::string& set : sets) {
+        const size_t eq = set.find('=');
+        if (eq == std::string::npos || eq == 0) throw ConfigError("set: must be key=value (got '" + set + "')");
+        hipbot::blending::set_dotted(tree, set.substr(0, eq), hipbot::experiments::parse_yaml_scalar(set.substr(eq + 1)));
+      }
+      for (const Alias& alias : aliases) {  // env and method first: the others may name them
+        if (alias.value.empty()) continue;
+        hipbot::blending::set_dotted(tree, resolve_placeholders(alias.key),
+                                     std::string(alias.flag) == "--env" || std::string(alias.flag) == "--method" ||
+                                             std::string(alias.flag) == "--solver" || std::string(alias.flag) == "--mode"
+                                         ? nlohmann::json(alias.value)
+                                         : hipbot::experiments::parse_yaml_scalar(alias.value));
+        if (std::string(alias.flag) == "--latency-ms") hipbot::blending::set_dotted(tree, "episode.latency.model", "fixed");
+      }
+      spec = hipbot::experiments::resolve_run_config(tree);
+    } catch (const ConfigError& error) {
+      std::cerr << error.what() << '\n';
+      return 2;
+    }
+    spec.trajectory_csv = trajectory_csv;
+    spec.record_costs_jsonl = record_costs_jsonl;
+    try {
+      const auto outcome = hipbot::experiments::run_episode(spec);
       if (run_json) {
-        std::cout << hipbot::experiments::metrics_json(run_spec, metrics) << '\n';
+        std::cout << outcome.row.dump() << '\n';
       } else {
-        hipbot::experiments::print_metrics(run_spec, metrics, std::cout);
+        hipbot::experiments::print_outcome(spec, outcome, std::cout);
       }
     } catch (const std::invalid_argument& error) {
       std::cerr << error.what() << '\n';
@@ -211,6 +314,12 @@ int main(int argc, char** argv) {
       std::cerr << "run: " << error.what() << '\n';
       return 1;
     }
+    return 0;
+  }
+  if (*worlds) return list_worlds(worlds_json);
+  if (*blenders) return list_blenders(blenders_json);
+  if (*config) {
+    std::cout << hipbot::experiments::defaults_yaml();
     return 0;
   }
 

@@ -5,7 +5,6 @@
 #include <sys/utsname.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -23,7 +22,7 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments/run_config.h"
+#include "experiments/config_tree.h"
 #include "solvers/solver_registry.h"
 
 #ifndef HIPBOT_GIT_COMMIT
@@ -38,42 +37,6 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-json to_json(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map: {
-      json object = json::object();
-      for (const auto& entry : node) object[entry.first.as<std::string>()] = to_json(entry.second);
-      return object;
-    }
-    case YAML::NodeType::Sequence: {
-      json array = json::array();
-      for (const auto& item : node) array.push_back(to_json(item));
-      return array;
-    }
-    case YAML::NodeType::Scalar: {
-      long long integer;
-      double number;
-      bool flag;
-      if (node.Tag() != "!" && YAML::convert<long long>::decode(node, integer)) return integer;
-      if (node.Tag() != "!" && YAML::convert<double>::decode(node, number)) return number;
-      if (node.Tag() != "!" && YAML::convert<bool>::decode(node, flag)) return flag;
-      return node.as<std::string>();
-    }
-    default: return nullptr;
-  }
-}
-
-// "a.b.c": v  ->  {"a": {"b": {"c": v}}}, merged into `into`.
-void set_dotted(json& into, const std::string& dotted, const json& value) {
-  json* node = &into;
-  std::stringstream path(dotted);
-  std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(path, part, '.')) parts.push_back(part);
-  for (size_t k = 0; k + 1 < parts.size(); ++k) node = &(*node)[parts[k]];
-  (*node)[parts.back()] = value;
-}
 
 std::string flatten(const json& params, const std::string& prefix = "") {
   std::string out;
@@ -144,9 +107,8 @@ void append_row(int fd, const json& row) {
 json episode_row(const Episode& episode) {
   json row{{"key", episode.key}, {"params", episode.params}};
   try {
-    const blending::EpisodeMetrics metrics = run_spec_episode(episode.spec);
+    row["metrics"] = run_episode(episode.spec).row;
     row["status"] = "ok";
-    row["metrics"] = json::parse(metrics_json(episode.spec, metrics));
   } catch (const std::exception& error) {
     row["status"] = "error";
     row["message"] = error.what();
@@ -154,46 +116,19 @@ json episode_row(const Episode& episode) {
   return row;
 }
 
-// Blender and solver names are checked before anything runs, not when an episode meets them.
-void check_names(const RunSpec& spec) {
-  const auto blenders = blending::blender_names();
-  if (std::find(blenders.begin(), blenders.end(), spec.method) == blenders.end()) {
-    std::string known;
-    for (const auto& name : blenders) known += (known.empty() ? "" : ", ") + name;
-    throw ConfigError("method: unknown blender '" + spec.method + "' (known: " + known + ")");
-  }
-  if (spec.method == "hipbot" && solvers::SolverRegistry::instance().find(spec.solver) == nullptr) {
-    throw ConfigError("solver: unknown or unavailable solver '" + spec.solver + "'");
-  }
-}
-
 // More episodes than any sweep on one machine runs; a config beyond it is a typo, and expanding
 // it would exhaust memory before the first episode.
 constexpr long long kMaxEpisodes = 1'000'000;
 
-std::string scalar_key(const YAML::Node& key, const std::string& where) {
-  if (!key.IsScalar()) throw ConfigError(where + ": keys must be plain names");
-  return key.as<std::string>();
-}
-
-Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_text);
+Experiment expand_experiment(const json& root, const std::string& yaml_text);
 
 }  // namespace
 
 Experiment load_experiment(const std::string& yaml_text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(std::string("experiment: malformed YAML: ") + error.what());
-  }
-  // Every shape the reader does not expect is refused with a ConfigError; a yaml-cpp conversion
-  // error that slips past the checks below is reported the same way, never thrown as is.
+  const json root = parse_yaml_config(yaml_text, "experiment");
   try {
     return expand_experiment(root, yaml_text);
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(std::string("experiment: unexpected YAML shape: ") + error.what());
-  } catch (const nlohmann::json::exception& error) {
+  } catch (const json::exception& error) {
     // Episode keys are JSON: a string that is not UTF-8 cannot be one (found by fuzzing).
     throw ConfigError(std::string("experiment: a value cannot be an episode key: ") + error.what());
   }
@@ -201,51 +136,59 @@ Experiment load_experiment(const std::string& yaml_text) {
 
 namespace {
 
-Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_text) {
-  if (!root.IsMap()) throw ConfigError("experiment: must be a mapping");
-  const std::set<std::string> known{"name", "base", "variants", "grid", "seeds"};
-  for (const auto& entry : root) {
-    const std::string key = scalar_key(entry.first, "experiment");
-    if (known.count(key) == 0) {
+// A whole non-negative integer of the `seeds` mapping.
+long long seeds_integer(const json& seeds, const char* key, long long fallback) {
+  if (!seeds.contains(key)) return fallback;
+  const json& v = seeds.at(key);
+  if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max()))) {
+    throw ConfigError(std::string("seeds.") + key + ": must be an integer");
+  }
+  return v.get<long long>();
+}
+
+Experiment expand_experiment(const json& r, const std::string& yaml_text) {
+  if (!r.is_object()) throw ConfigError("experiment: must be a mapping");
+  for (const auto& [key, value] : r.items()) {
+    if (key != "name" && key != "base" && key != "variants" && key != "grid" && key != "seeds") {
       throw ConfigError(key + ": unknown key (known: base, grid, name, seeds, variants)");
     }
   }
   Experiment experiment;
   experiment.config_text = yaml_text;
-  const YAML::Node& r = root;
-  if (r["name"] && !r["name"].IsScalar()) throw ConfigError("name: must be a string");
-  experiment.name = r["name"] ? r["name"].as<std::string>() : "experiment";
-  const json base = r["base"] ? to_json(r["base"]) : json::object();
+  if (r.contains("name") && !r.at("name").is_string()) throw ConfigError("name: must be a string");
+  experiment.name = r.value("name", std::string("experiment"));
+  const json base = r.contains("base") ? r.at("base") : json::object();
   if (!base.is_object()) throw ConfigError("base: must be a mapping of run-config keys");
+  if (base.contains("seed")) throw ConfigError("base.seed: seeds come from seeds: {first, count}");
   std::vector<json> variants{json::object()};
-  if (r["variants"]) {
-    if (!r["variants"].IsSequence() || r["variants"].size() == 0) {
-      throw ConfigError("variants: must be a non-empty list of run-config mappings");
-    }
+  if (r.contains("variants")) {
+    const json& list = r.at("variants");
+    if (!list.is_array() || list.empty()) throw ConfigError("variants: must be a non-empty list of run-config mappings");
     variants.clear();
-    for (const auto& v : r["variants"]) {
-      variants.push_back(to_json(v));
-      if (!variants.back().is_object()) throw ConfigError("variants: every entry must be a mapping");
+    for (const json& v : list) {
+      if (!v.is_object()) throw ConfigError("variants: every entry must be a mapping");
+      if (v.contains("seed")) {
+        throw ConfigError("variants[" + std::to_string(variants.size()) + "].seed: seeds come from seeds: {first, count}");
+      }
+      variants.push_back(v);
     }
   }
   std::vector<json> points{json::object()};
-  if (r["grid"]) {
-    if (!r["grid"].IsMap()) throw ConfigError("grid: must map dotted run-config keys to lists");
-    for (const auto& entry : r["grid"]) {
-      const std::string key = scalar_key(entry.first, "grid");
-      if (!entry.second.IsSequence() || entry.second.size() == 0) {
-        throw ConfigError("grid." + key + ": must be a non-empty list of values");
-      }
-      if (static_cast<long long>(points.size()) * static_cast<long long>(entry.second.size()) *
+  if (r.contains("grid")) {
+    if (!r.at("grid").is_object()) throw ConfigError("grid: must map dotted run-config keys to lists");
+    for (const auto& [key, values] : r.at("grid").items()) {
+      if (key == "seed") throw ConfigError("grid.seed: seeds come from seeds: {first, count}, not the grid");
+      if (!values.is_array() || values.empty()) throw ConfigError("grid." + key + ": must be a non-empty list of values");
+      if (static_cast<long long>(points.size()) * static_cast<long long>(values.size()) *
               static_cast<long long>(variants.size()) > kMaxEpisodes) {
         throw ConfigError("grid." + key + ": the experiment would have more than " +
                           std::to_string(kMaxEpisodes) + " episodes");
       }
       std::vector<json> expanded;
       for (const json& point : points) {
-        for (const auto& value : entry.second) {
+        for (const json& value : values) {
           json next = point;
-          set_dotted(next, key, to_json(value));
+          blending::set_dotted(next, key, value);
           expanded.push_back(next);
         }
       }
@@ -253,19 +196,15 @@ Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_tex
     }
   }
   long long first_seed = 0, seed_count = 1;
-  if (r["seeds"]) {
-    const YAML::Node& seeds = r["seeds"];
-    if (!seeds.IsMap()) throw ConfigError("seeds: must be {first: N, count: N}");
-    for (const auto& entry : seeds) {
-      const std::string key = scalar_key(entry.first, "seeds");
+  if (r.contains("seeds")) {
+    const json& seeds = r.at("seeds");
+    if (!seeds.is_object()) throw ConfigError("seeds: must be {first: N, count: N}");
+    for (const auto& [key, value] : seeds.items()) {
       if (key != "first" && key != "count") throw ConfigError("seeds." + key + ": unknown key (known: count, first)");
     }
-    if (seeds["first"] && !YAML::convert<long long>::decode(seeds["first"], first_seed)) {
-      throw ConfigError("seeds.first: must be an integer");
-    }
-    if (seeds["count"] && (!YAML::convert<long long>::decode(seeds["count"], seed_count) || seed_count < 1)) {
-      throw ConfigError("seeds.count: must be an integer >= 1");
-    }
+    first_seed = seeds_integer(seeds, "first", 0);
+    seed_count = seeds_integer(seeds, "count", 1);
+    if (seed_count < 1) throw ConfigError("seeds.count: must be an integer >= 1");
     if (first_seed < 0) throw ConfigError("seeds.first: must be >= 0");
     if (seed_count > kMaxEpisodes / static_cast<long long>(variants.size() * points.size())) {
       throw ConfigError("seeds.count: the experiment would have more than " +
@@ -275,6 +214,13 @@ Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_tex
       throw ConfigError("seeds.first: first + count overflows");
     }
   }
+  // `base` may hold the sections of several worlds and blenders (one per world of an env grid):
+  // a cell gets those of its own world and blender; a base section no cell uses is refused.
+  std::set<std::string> base_sections_used;
+  auto is_section = [](const std::string& key) {
+    return blending::WorldRegistry::instance().find(key) != nullptr ||
+           blending::BlenderRegistry::instance().find(key) != nullptr;
+  };
   for (size_t v = 0; v < variants.size(); ++v) {
     for (const json& point : points) {
       for (long long seed = first_seed; seed < first_seed + seed_count; ++seed) {
@@ -284,16 +230,29 @@ Experiment expand_experiment(const YAML::Node& root, const std::string& yaml_tex
         episode.params["seed"] = seed;
         json full = base;
         full.merge_patch(episode.params);
+        const std::string env = full.value("env", RunSpec{}.env), method = full.value("method", RunSpec{}.method);
+        for (const auto& [key, value] : base.items()) {
+          if (!is_section(key)) continue;
+          if (key == env || key == method) {
+            base_sections_used.insert(key);
+          } else if (!episode.params.contains(key)) {
+            full.erase(key);
+          }
+        }
         try {
-          apply_run_config(full.dump(), episode.spec);
-          check_names(episode.spec);
+          episode.spec = resolve_run_config(full);
         } catch (const ConfigError& error) {
-          throw ConfigError(std::string(error.what()) + " (variants[" + std::to_string(v) + "], " +
-                            flatten(point) + ")");
+          throw ConfigError(std::string(error.what()) + " (variants[" + std::to_string(v) + "]" +
+                            (point.empty() ? std::string() : ", " + flatten(point)) + ")");
         }
         episode.key = episode.params.dump();
         experiment.episodes.push_back(std::move(episode));
       }
+    }
+  }
+  for (const auto& [key, value] : base.items()) {
+    if (is_section(key) && base_sections_used.count(key) == 0) {
+      throw ConfigError("base." + key + ": no episode of the experiment uses the section " + key);
     }
   }
   return experiment;
@@ -481,7 +440,7 @@ std::string report_markdown(const std::vector<json>& rows) {
   struct Group {
     std::string label;
     int episodes = 0, failed = 0, success = 0, safe = 0;
-    bool metres = false;  // Panda and MEMA rows: distances in m, else px
+    std::string unit;  // the world's length unit
     std::vector<double> d2g, steps, hz;
   };
   std::map<std::string, Group> groups;
@@ -504,14 +463,18 @@ std::string report_markdown(const std::vector<json>& rows) {
     g.success += m.at("success").get<bool>();
     g.safe += m.at("safe").get<bool>();
     g.d2g.push_back(m.at("d2g").get<double>());
-    g.metres |= m.value("env", "") == "panda" || m.value("env", "") == "mema";
+    if (const blending::World* world = blending::WorldRegistry::instance().find(m.value("env", ""))) {
+      g.unit = world->info().length_unit;
+    }
     g.steps.push_back(m.at("steps").get<double>());
-    // RMPflow's fixed blend costs nothing: its "rate" would only measure the loop.
-    if (m.at("planning_hz").get<double>() > 0 && m.value("method", "") != "rmpflow") {
+    // A fixed blend never plans: rows of older versions gave it a "rate" of the loop alone.
+    const blending::BlenderType* blender = blending::BlenderRegistry::instance().find(m.value("method", ""));
+    const bool plans = blender == nullptr || blender->info().plans;
+    if (plans && m.contains("planning_hz") && m.at("planning_hz").is_number() && m.at("planning_hz").get<double>() > 0) {
       g.hz.push_back(m.at("planning_hz").get<double>());
     }
   }
-  auto mean_std = [](const std::vector<double>& x, const char* format = "%.1f +- %.1f") {
+  auto mean_std = [](const std::vector<double>& x, const std::string& format = "%.1f +- %.1f") {
     if (x.empty()) return std::string("-");
     double mean = 0.0;
     for (double v : x) mean += v;
@@ -520,7 +483,7 @@ std::string report_markdown(const std::vector<json>& rows) {
     for (double v : x) var += (v - mean) * (v - mean);
     const double sd = x.size() > 1 ? std::sqrt(var / (x.size() - 1)) : 0.0;
     char text[64];
-    std::snprintf(text, sizeof text, format, mean, sd);
+    std::snprintf(text, sizeof text, format.c_str(), mean, sd);
     return std::string(text);
   };
   std::ostringstream out;
@@ -540,7 +503,7 @@ std::string report_markdown(const std::vector<json>& rows) {
       std::snprintf(hz, sizeof hz, "%.0f", mean / g.hz.size());
     }
     out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
-        << mean_std(g.d2g, g.metres ? "%.3f +- %.3f m" : "%.1f +- %.1f px") << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
+        << mean_std(g.d2g, (g.unit == "m" ? "%.3f +- %.3f " : "%.1f +- %.1f ") + g.unit) << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
   }
   out << "\nSUC and SAFE over the episodes that ran; D2G and TS: mean +- sample standard deviation; "
          "planning: mean rate over episodes that planned.\n";

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/episode_run.h"
+#include "experiments/run_spec.h"
 
 namespace hipbot::experiments {
 

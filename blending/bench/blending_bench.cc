@@ -1,7 +1,7 @@
 // Planning-step benchmarks, one thread: the planar maze (20 obstacles: 24 experts) and the Panda.
 #include <benchmark/benchmark.h>
 
-#include "blending/blenders.h"
+#include "blending/blender_registry.h"
 #include "envs/mema/rollout.h"
 #include "envs/panda/rollout.h"
 #include "envs/planar/rollout.h"
@@ -12,10 +12,10 @@ using namespace hipbot;
 
 void plan_repeatedly(benchmark::State& state, const char* method,
                      const blending::PlanningProblem& problem) {
-  auto blender = blending::make_blender(method, {});
+  auto blender = blending::BlenderRegistry::instance().get(method).make(nlohmann::json::object(), {});
   Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(problem.experts(), problem.agents());
   for (auto _ : state) {
-    beta = blender->plan(problem, beta);
+    beta = blender->plan(problem, beta).beta;
     benchmark::DoNotOptimize(beta.data());
   }
   state.counters["experts"] = static_cast<double>(beta.rows());

@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "blending/blenders.h"
+#include "blending/blender.h"
 #include "blending/control_loop.h"
 #include "envs/mema/experts.h"
 #include "envs/mema/rollout.h"
@@ -30,6 +30,7 @@ struct MemaEpisodeResult {
 
 MemaEpisodeResult run_mema_episode(MemaWorld world, const MemaExpertBank& bank,
                                    const MemaRolloutEvaluator& evaluator, blending::Blender& blender,
-                                   const blending::EpisodeOptions& options);
+                                   const blending::EpisodeOptions& options,
+                    const blending::PlanObserver& on_plan = {});
 
 }  // namespace hipbot::envs

@@ -1,7 +1,7 @@
 # hipbot::envs_panda — the Panda box-to-box world: the robot's model (data/panda.yaml, with its
 # sources and licences) and kinematics, the world, its experts, rollout cost and episode.
 hipbot_module(envs_panda
-  SOURCES model.cc kinematics.cc world.cc experts.cc rollout.cc episode.cc
+  SOURCES model.cc kinematics.cc world.cc experts.cc rollout.cc episode.cc unit.cc
   PUBLIC_DEPS hipbot::blending hipbot::experts
   PRIVATE_DEPS yaml-cpp)
 # default_panda_model() reads the source tree's data file; an installed copy is in

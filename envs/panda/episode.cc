@@ -19,7 +19,7 @@ class PandaPlant {
   }
 
   Snapshot snapshot() const { return world_; }
-  Eigen::MatrixXd plan(blending::Blender& blender, const Snapshot& world, const Eigen::MatrixXd& current) const {
+  blending::PlanResult plan(blending::Blender& blender, const Snapshot& world, const Eigen::MatrixXd& current) const {
     return blender.plan(PandaPlanningProblem(evaluator_, world), current);
   }
   void advance(const Eigen::MatrixXd& beta) {
@@ -65,10 +65,11 @@ class PandaPlant {
 
 PandaEpisodeResult run_panda_episode(PandaWorld world, const PandaExpertBank& bank,
                                      const PandaRolloutEvaluator& evaluator, blending::Blender& blender,
-                                     const blending::EpisodeOptions& options) {
+                                     const blending::EpisodeOptions& options,
+                    const blending::PlanObserver& on_plan) {
   PandaEpisodeResult result;
   PandaPlant plant(world, bank, evaluator, options, result);
-  blending::run_control_loop(plant, blender, options, Eigen::MatrixXd::Ones(kPandaExperts, 1), result.metrics);
+  blending::run_control_loop(plant, blender, options, Eigen::MatrixXd::Ones(kPandaExperts, 1), result.metrics, on_plan);
   plant.finish();
   return result;
 }

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "blending/blenders.h"
+#include "blending/blender.h"
 #include "blending/control_loop.h"
 #include "envs/panda/experts.h"
 #include "envs/panda/rollout.h"
@@ -29,6 +29,7 @@ struct PandaEpisodeResult {
 
 PandaEpisodeResult run_panda_episode(PandaWorld world, const PandaExpertBank& bank,
                                      const PandaRolloutEvaluator& evaluator, blending::Blender& blender,
-                                     const blending::EpisodeOptions& options);
+                                     const blending::EpisodeOptions& options,
+                    const blending::PlanObserver& on_plan = {});
 
 }  // namespace hipbot::envs

@@ -20,7 +20,7 @@ class PlanarPlant {
   }
 
   Snapshot snapshot() const { return envs::snapshot(world_); }
-  Eigen::MatrixXd plan(blending::Blender& blender, const Snapshot& state, const Eigen::MatrixXd& current) const {
+  blending::PlanResult plan(blending::Blender& blender, const Snapshot& state, const Eigen::MatrixXd& current) const {
     return blender.plan(PlanarPlanningProblem(evaluator_, state), current);
   }
   void advance(const Eigen::MatrixXd& beta) {
@@ -64,12 +64,13 @@ class PlanarPlant {
 
 EpisodeResult run_episode(PlanarWorld world, const PlanarExpertBank& bank,
                           const PlanarRolloutEvaluator& evaluator, blending::Blender& blender,
-                          const blending::EpisodeOptions& options) {
+                          const blending::EpisodeOptions& options,
+                    const blending::PlanObserver& on_plan) {
   EpisodeResult result;
   PlanarPlant plant(world, bank, evaluator, options, result);
   const int n = bank.experts(static_cast<int>(world.obstacles().size()));
   // RMPflow's blend until the first plan.
-  blending::run_control_loop(plant, blender, options, Eigen::MatrixXd::Ones(n, 1), result.metrics);
+  blending::run_control_loop(plant, blender, options, Eigen::MatrixXd::Ones(n, 1), result.metrics, on_plan);
   plant.finish();
   return result;
 }

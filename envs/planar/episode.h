@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "blending/blenders.h"
+#include "blending/blender.h"
 #include "blending/control_loop.h"
 #include "envs/planar/experts.h"
 #include "envs/planar/rollout.h"
@@ -30,6 +30,7 @@ struct EpisodeResult {
 // The blender plans on `evaluator`'s rollouts; the world acts with `bank`'s blend.
 EpisodeResult run_episode(PlanarWorld world, const PlanarExpertBank& bank,
                           const PlanarRolloutEvaluator& evaluator, blending::Blender& blender,
-                          const blending::EpisodeOptions& options);
+                          const blending::EpisodeOptions& options,
+                    const blending::PlanObserver& on_plan = {});
 
 }  // namespace hipbot::envs

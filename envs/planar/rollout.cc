@@ -6,15 +6,8 @@
 
 namespace hipbot::envs {
 
-std::string_view to_string(RolloutPolicy policy) {
-  return policy == RolloutPolicy::kIndividual ? "individual" : "emphasised";
-}
-
-std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text) {
-  if (text == "individual") return RolloutPolicy::kIndividual;
-  if (text == "emphasised") return RolloutPolicy::kEmphasised;
-  return std::nullopt;
-}
+const blending::NameTable<RolloutPolicy> kRolloutPolicyNames{{RolloutPolicy::kIndividual, "individual"},
+                                                             {RolloutPolicy::kEmphasised, "emphasised"}};
 
 PlanningState snapshot(const PlanarWorld& world) {
   return PlanningState{world.state().q, world.state().qdot, world.goal(), world.obstacles()};

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "envs/planar/experts.h"
+#include "blending/parameters.h"
 #include "blending/planning_problem.h"
 #include "blending/thread_pool.h"
 #include "envs/planar/world.h"
@@ -27,8 +28,7 @@ enum class RolloutPolicy {
   kIndividual,  // follow expert i alone (the paper: "shoots individual experts")
   kEmphasised,  // the current blend with expert i's temperature multiplied by `emphasis`
 };
-std::string_view to_string(RolloutPolicy policy);
-std::optional<RolloutPolicy> rollout_policy_from_string(std::string_view text);
+extern const blending::NameTable<RolloutPolicy> kRolloutPolicyNames;
 
 struct RolloutCostParams {
   int horizon = 10;          // h, steps of the world's dt

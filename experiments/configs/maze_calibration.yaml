@@ -4,7 +4,6 @@
 name: maze_calibration
 base:
   env: maze
-  dynamic: false
   method: rmpflow
 grid:
   maze.obstacles: [8, 10, 12, 15]

@@ -10,8 +10,8 @@ base:
   episode: {replan_every: 5}
 variants:
   - {method: rmpflow}
-  - {method: hipbot, cost: {horizon: 10}}
-  - {method: hipbot, cost: {horizon: 20}}
-  - {method: hipbot, cost: {horizon: 10}, mema: {combination: paper_sum}}
+  - {method: hipbot, rollout: {horizon: 10}}
+  - {method: hipbot, rollout: {horizon: 20}}
+  - {method: hipbot, rollout: {horizon: 10}, mema: {combination: paper_sum}}
   - {method: rmpflow, mema: {combination: paper_sum}}
 seeds: {first: 0, count: 30}

@@ -9,10 +9,10 @@ base:
   env: panda
 variants:
   - {method: rmpflow}
-  - {method: hipbot, cost: {horizon: 10}}
-  - {method: hipbot, cost: {horizon: 10}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 156}}}
-  - {method: hipbi, cost: {horizon: 50}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 3500}}}
+  - {method: hipbot, rollout: {horizon: 10}}
+  - {method: hipbot, rollout: {horizon: 10}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 156}}}
+  - {method: hipbi, rollout: {horizon: 50}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 3500}}}
 grid:
-  dynamic: [false, true]
+  panda.dynamic: [false, true]
   panda.obstacles: [1, 2, 3, 4, 5]
 seeds: {first: 0, count: 70}

@@ -4,10 +4,9 @@
 name: reach_ablation
 base:
   env: box
-  dynamic: false
   method: hipbot
 grid:
   box.height: [120.0, 160.0, 220.0]
-  cost.horizon: [5, 10, 15]
-  experts.curl.gain: [20.0, 30.0]
+  rollout.horizon: [5, 10, 15]
+  box.experts.curl.gain: [20.0, 30.0]
 seeds: {first: 0, count: 30}

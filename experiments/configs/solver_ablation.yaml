@@ -5,18 +5,16 @@
 # ~1e-20, and `hipbot agree` on recorded problems shows which solvers get the per-agent shape
 # right (BENCHMARKS.md, papers/hipbot/REPRODUCTION.md).
 name: solver_ablation
-base:
-  dynamic: false
 variants:
   - {method: rmpflow}
-  - {method: hipbi, cost: {horizon: 50}}
-  - {method: nlopt_blackbox, cost: {horizon: 50}}
-  - {method: hipbot, solver: sinkhorn_unbalanced, cost: {horizon: 10}}
-  - {method: hipbot, solver: newton_cholmod, cost: {horizon: 10}}
-  - {method: hipbot, solver: nlopt_dual, cost: {horizon: 10}}
-  - {method: hipbot, solver: ceres_dual, cost: {horizon: 10}}
-  - {method: hipbot, solver: ipopt_uot, cost: {horizon: 10}}
-  - {method: hipbot, solver: cem_uot, cost: {horizon: 10}}
+  - {method: hipbi, rollout: {horizon: 50}}
+  - {method: nlopt_blackbox, rollout: {horizon: 50}}
+  - {method: hipbot, hipbot: {solver: sinkhorn_unbalanced}, rollout: {horizon: 10}}
+  - {method: hipbot, hipbot: {solver: newton_cholmod}, rollout: {horizon: 10}}
+  - {method: hipbot, hipbot: {solver: nlopt_dual}, rollout: {horizon: 10}}
+  - {method: hipbot, hipbot: {solver: ceres_dual}, rollout: {horizon: 10}}
+  - {method: hipbot, hipbot: {solver: ipopt_uot}, rollout: {horizon: 10}}
+  - {method: hipbot, hipbot: {solver: cem_uot}, rollout: {horizon: 10}}
 grid:
   env: [box, maze]
 seeds: {first: 0, count: 30}

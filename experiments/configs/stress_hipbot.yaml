@@ -3,10 +3,10 @@
 name: stress_hipbot
 base:
   env: maze
-  dynamic: true
+  maze: {dynamic: true}
   method: hipbot
-  cost: {horizon: 10}
+  rollout: {horizon: 10}
 grid:
   maze.obstacles: [10, 20, 30, 40]
-  obstacle_accel: [0.0, 50.0, 100.0, 200.0]
+  maze.obstacle_accel: [0.0, 50.0, 100.0, 200.0]
 seeds: {first: 0, count: 30}

@@ -3,12 +3,12 @@
 name: stress_methods
 base:
   env: maze
-  dynamic: true
+  maze: {dynamic: true}
 variants:
   - {method: rmpflow}
-  - {method: hipbi, cost: {horizon: 50}}
-  - {method: hipbot, cost: {horizon: 10}}
+  - {method: hipbi, rollout: {horizon: 50}}
+  - {method: hipbot, rollout: {horizon: 10}}
 grid:
-  obstacle_speed: [10.0, 20.0, 40.0]
-  obstacle_accel: [0.0, 20.0, 50.0, 100.0]
+  maze.obstacle_speed: [10.0, 20.0, 40.0]
+  maze.obstacle_accel: [0.0, 20.0, 50.0, 100.0]
 seeds: {first: 0, count: 30}

@@ -4,22 +4,22 @@
 # is far faster than the paper's (BENCHMARKS.md).
 name: table2_dynamic
 base:
-  dynamic: true
-  obstacle_speed: 10.0
+  box: {dynamic: true, obstacle_speed: 10.0}
+  maze: {dynamic: true, obstacle_speed: 10.0}
 variants:
   - {method: rmpflow}
-  - {method: hipbi, cost: {horizon: 25}}
-  - {method: hipbi, cost: {horizon: 50}}
-  - {method: hipbi, cost: {horizon: 75}}
-  - {method: hipbot, cost: {horizon: 5}}
-  - {method: hipbot, cost: {horizon: 10}}
-  - {method: hipbot, cost: {horizon: 15}}
-  - {method: hipbi, cost: {horizon: 25}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
-  - {method: hipbi, cost: {horizon: 50}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
-  - {method: hipbi, cost: {horizon: 75}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
-  - {method: hipbot, cost: {horizon: 5}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
-  - {method: hipbot, cost: {horizon: 10}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
-  - {method: hipbot, cost: {horizon: 15}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
+  - {method: hipbi, rollout: {horizon: 25}}
+  - {method: hipbi, rollout: {horizon: 50}}
+  - {method: hipbi, rollout: {horizon: 75}}
+  - {method: hipbot, rollout: {horizon: 5}}
+  - {method: hipbot, rollout: {horizon: 10}}
+  - {method: hipbot, rollout: {horizon: 15}}
+  - {method: hipbi, rollout: {horizon: 25}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
+  - {method: hipbi, rollout: {horizon: 50}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
+  - {method: hipbi, rollout: {horizon: 75}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}}
+  - {method: hipbot, rollout: {horizon: 5}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
+  - {method: hipbot, rollout: {horizon: 10}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
+  - {method: hipbot, rollout: {horizon: 15}, episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 33}}}
 grid:
   env: [box, maze]
 seeds: {first: 0, count: 100}

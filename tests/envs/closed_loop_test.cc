@@ -5,12 +5,18 @@
 #include <algorithm>
 #include <memory>
 
+#include "blending/blender_registry.h"
 #include "envs/planar/episode.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::envs {
 using namespace hipbot::blending;
 namespace {
+
+std::unique_ptr<Blender> make_blender(const std::string& method, const nlohmann::json& section = nlohmann::json::object(),
+                                      BlenderContext context = {}) {
+  return BlenderRegistry::instance().get(method).make(section, context);
+}
 
 struct BoxSetup {
   envs::PlanarWorld world;
@@ -27,9 +33,7 @@ struct BoxSetup {
 EpisodeResult run(const std::string& method, std::uint64_t seed, int horizon,
                   EpisodeOptions options = {}) {
   BoxSetup s(envs::make_box_world({}, seed), horizon);
-  BlenderOptions blender_options;
-  blender_options.seed = seed;
-  auto blender = make_blender(method, blender_options);
+  auto blender = make_blender(method, nlohmann::json::object(), {seed});
   return run_episode(s.world, s.bank, s.evaluator, *blender, options);
 }
 
@@ -63,27 +67,22 @@ TEST(ClosedLoop, SameSeedSameTrajectoryBitForBit) {
 
 TEST(ClosedLoop, PointMassCemReproducesTheFixedBetaRolloutCost) {
   BoxSetup s(envs::make_box_world({}, 5), 25);
-  BlenderOptions options;
-  options.population = 1;
-  options.elites = 1;
-  options.iterations = 2;
-  options.initial_spread = 0.0;
-  options.spread_floor = 0.0;
-  CemBlender cem(options);
+  auto cem = make_blender("hipbi", {{"population", 1}, {"elites", 1}, {"iterations", 2}, {"initial_spread", 0.0},
+                                   {"spread_floor", 0.0}});
   const PlanningState state = snapshot(s.world);
   const int n = s.evaluator.experts(state);
-  const Eigen::MatrixXd beta = cem.plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
+  const Eigen::MatrixXd beta = cem->plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1)).beta;
   EXPECT_LT((beta - Eigen::MatrixXd::Constant(n, 1, 1.0 / n)).cwiseAbs().maxCoeff(), 1e-15);
   // Scaling an agent's temperatures leaves the action unchanged: 1/n everywhere is RMPflow.
   const double fixed = s.evaluator.blended_cost(state, Eigen::MatrixXd::Ones(n, 1));
-  EXPECT_NEAR(cem.last_cost(), fixed, 1e-9 * fixed);
+  EXPECT_NEAR(s.evaluator.blended_cost(state, beta), fixed, 1e-9 * fixed);
 }
 
 TEST(ClosedLoop, AsyncSimAppliesPlansAfterTheirLatency) {
   EpisodeOptions options;
   options.mode = ExecutionMode::kAsyncSim;
   options.latency.kind = LatencyModel::Kind::kFixed;
-  options.latency.fixed_s = 0.5;  // 10 steps of dt = 0.05
+  options.latency.fixed_ms = 500.0;  // 10 steps of dt = 0.05
   const EpisodeMetrics m = run("hipbot", 7, 10, options).metrics;
   EXPECT_EQ(m.plans, (m.steps + 9) / 10) << "one plan per 10 steps while plans are in flight";
   const EpisodeMetrics sync = run("hipbot", 7, 10).metrics;
@@ -94,7 +93,6 @@ TEST(ClosedLoop, CostMatrixRanksACurlBelowTheStuckGoalExpert) {
   // After RMPflow has driven into the local minimum, the goal expert's rollout stays pressed to
   // the face while a curl's rollout slides towards a corner: one curl costs less.
   BoxSetup s(envs::make_box_world({}, 7), 10);
-  FixedBlender fixed;
   envs::PlanarWorld world = s.world;
   for (int k = 0; k < 300; ++k) {
     world.step(s.bank.action(Eigen::VectorXd::Ones(5), world.state().q, world.state().qdot,
@@ -164,19 +162,16 @@ TEST(ClosedLoop, BlackboxBlenderImprovesOnItsStart) {
   const int n = s.evaluator.experts(state);
   for (const char* algorithm : {"bobyqa", "cobyla"}) {
     SCOPED_TRACE(algorithm);
-    BlenderOptions options;
-    options.blackbox_algorithm = algorithm;
-    auto blender = make_blender("nlopt_blackbox", options);
+    auto blender = make_blender("nlopt_blackbox", {{"algorithm", algorithm}});
     const Eigen::MatrixXd start = Eigen::MatrixXd::Ones(n, 1);
-    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), start);
-    EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kOk) << blender->last_report().message;
+    const PlanResult plan = blender->plan(PlanarPlanningProblem(s.evaluator, state), start);
+    const Eigen::MatrixXd& beta = plan.beta;
+    EXPECT_EQ(plan.outcome, PlanOutcome::kOk) << plan.message;
     EXPECT_LE(s.evaluator.blended_cost(state, beta), s.evaluator.blended_cost(state, start));
     EXPECT_TRUE((beta.array() > 0.0).all() && (beta.array() <= 1.0).all());
-    EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), start), beta);
+    EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), start).beta, beta);
   }
-  BlenderOptions bad;
-  bad.blackbox_algorithm = "simplex";
-  EXPECT_THROW(make_blender("nlopt_blackbox", bad), std::invalid_argument);
+  EXPECT_THROW(make_blender("nlopt_blackbox", {{"algorithm", "simplex"}}), ConfigError);
 }
 
 // A planning budget far below one rollout: every planning blender says its plan was cut short
@@ -187,19 +182,15 @@ TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
   const int n = s.evaluator.experts(state);
   for (const char* method : {"hipbot", "hipbi", "nlopt_blackbox"}) {
     SCOPED_TRACE(method);
-    BlenderOptions options;
-    options.time_limit_s = 1e-7;
-    auto blender = make_blender(method, options);
-    const Eigen::MatrixXd beta = blender->plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
-    EXPECT_NE(blender->last_report().outcome, PlanOutcome::kOk);
-    EXPECT_NE(blender->last_report().message.find("time_limit"), std::string::npos)
-        << blender->last_report().message;
+    auto blender = make_blender(method, nlohmann::json::object(), {0, 1e-7});
+    const PlanResult plan = blender->plan(PlanarPlanningProblem(s.evaluator, state), Eigen::MatrixXd::Ones(n, 1));
+    const Eigen::MatrixXd& beta = plan.beta;
+    EXPECT_NE(plan.outcome, PlanOutcome::kOk);
+    EXPECT_NE(plan.message.find("time_limit"), std::string::npos) << plan.message;
     EXPECT_EQ(beta.rows(), n);
     EXPECT_TRUE(beta.allFinite());
   }
-  BlenderOptions hurried;
-  hurried.time_limit_s = 1e-7;
-  auto blender = make_blender("hipbi", hurried);
+  auto blender = make_blender("hipbi", nlohmann::json::object(), {0, 1e-7});
   EpisodeOptions episode;
   s.world = envs::make_box_world({}, 7);
   const EpisodeMetrics m = run_episode(s.world, s.bank, s.evaluator, *blender, episode).metrics;
@@ -228,22 +219,21 @@ class ZeroPlanSolver final : public solvers::Solver {
 TEST(ClosedLoop, AnAllZeroPlanKeepsTheTemperaturesInForce) {
   solvers::SolverRegistry::instance().add(std::make_unique<ZeroPlanSolver>());
   BoxSetup s(envs::make_box_world({}, 7), 10);
-  BlenderOptions options;
-  options.solver = "test_zero_plan";
-  auto blender = make_blender("hipbot", options);
+  auto blender = make_blender("hipbot", {{"solver", "test_zero_plan"}});
   const PlanningState state = snapshot(s.world);
   const Eigen::MatrixXd current = Eigen::MatrixXd::Constant(s.evaluator.experts(state), 1, 0.5);
-  EXPECT_EQ(blender->plan(PlanarPlanningProblem(s.evaluator, state), current), current);
-  EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kFellBack);
-  EXPECT_NE(blender->last_report().message.find("no temperature above zero"), std::string::npos);
+  const PlanResult plan = blender->plan(PlanarPlanningProblem(s.evaluator, state), current);
+  EXPECT_EQ(plan.beta, current);
+  EXPECT_EQ(plan.outcome, PlanOutcome::kFellBack);
+  EXPECT_NE(plan.message.find("no temperature above zero"), std::string::npos);
 }
 
 TEST(ClosedLoop, UnknownBlenderNamesTheField) {
   BoxSetup s(envs::make_box_world({}, 1), 10);
   try {
-    make_blender("hipbo", {});
+    make_blender("hipbo");
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("method: unknown blender 'hipbo'", 0), 0u) << e.what();
   }
 }

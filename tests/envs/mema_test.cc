@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "blending/blender_registry.h"
 #include "envs/mema/episode.h"
 
 namespace hipbot::envs {
@@ -100,12 +101,13 @@ TEST(Mema, CostMatrixHasOneColumnPerAgentAndEveryBlenderPlansOnIt) {
   EXPECT_LT(C(static_cast<int>(MemaExpert::kTracking), 1), C(static_cast<int>(MemaExpert::kDamper), 1));
   for (const char* method : {"hipbot", "hipbi"}) {
     SCOPED_TRACE(method);
-    BlenderOptions options;
-    options.population = 8;
-    options.iterations = 1;
-    auto blender = make_blender(method, options);
-    const Eigen::MatrixXd beta = blender->plan(problem, current);
-    EXPECT_EQ(blender->last_report().outcome, PlanOutcome::kOk) << blender->last_report().message;
+    const nlohmann::json options = std::string(method) == "hipbi"
+                                       ? nlohmann::json{{"population", 8}, {"elites", 6}, {"iterations", 1}}
+                                       : nlohmann::json::object();
+    auto blender = BlenderRegistry::instance().get(method).make(options, {});
+    const PlanResult plan = blender->plan(problem, current);
+    const Eigen::MatrixXd& beta = plan.beta;
+    EXPECT_EQ(plan.outcome, PlanOutcome::kOk) << plan.message;
     ASSERT_EQ(beta.rows(), kMemaExperts);
     ASSERT_EQ(beta.cols(), 2);
     EXPECT_TRUE(beta.allFinite());
@@ -121,7 +123,7 @@ TEST(Mema, AnEpisodeReportsBothAgentsTrackingErrors) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, config, 1);
   const MemaExpertBank bank;
   const MemaRolloutEvaluator evaluator(bank, {});
-  auto blender = make_blender("hipbot", {});
+  auto blender = BlenderRegistry::instance().get("hipbot").make(nlohmann::json::object(), {});
   EpisodeOptions options;
   options.replan_every = 5;
   options.record_trajectory = true;

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
+#include "blending/blender_registry.h"
 #include "envs/panda/episode.h"
 #include "envs/panda/experts.h"
 #include "envs/panda/rollout.h"
@@ -244,7 +245,7 @@ TEST(PandaEpisode, HipbotReachesThroughMovingObstaclesAndIsReproducible) {
   EpisodeOptions options;
   options.record_trajectory = true;
   auto run = [&](const char* method) {
-    auto blender = make_blender(method, {});
+    auto blender = BlenderRegistry::instance().get(method).make(nlohmann::json::object(), {});
     return run_panda_episode(world, bank, evaluator, *blender, options);
   };
   const PandaEpisodeResult hipbot = run("hipbot");
@@ -258,7 +259,7 @@ TEST(PandaEpisode, HipbotReachesThroughMovingObstaclesAndIsReproducible) {
   ASSERT_EQ(again.trajectory.size(), hipbot.trajectory.size());
   for (size_t k = 0; k < hipbot.trajectory.size(); ++k) ASSERT_EQ(again.trajectory[k].q, hipbot.trajectory[k].q) << k;
   const PandaEpisodeResult rmpflow = run("rmpflow");
-  EXPECT_EQ(rmpflow.metrics.plans, rmpflow.metrics.steps);
+  EXPECT_EQ(rmpflow.metrics.plans, 0) << "a fixed blend never plans";
 }
 
 }  // namespace

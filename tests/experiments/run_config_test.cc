@@ -1,111 +1,83 @@
-// The YAML config of `hipbot run`: the shipped defaults file equals the code's defaults, and bad
-// files are refused naming the key, leaving the spec untouched.
+// The run-config schema: the shipped defaults file is `hipbot config --defaults`, every key of
+// it is accepted as it stands, and what is refused names the key.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
-#include "experiments/run_config.h"
+#include "experiments/config_tree.h"
+#include "experiments/run_spec.h"
 
 namespace hipbot::experiments {
 namespace {
 
-std::string describe(const RunSpec& s) {
-  // Every field the config can set, printed: equal text means equal specs.
-  std::ostringstream o;
-  o.precision(17);
-  o << s.env << s.dynamic << s.obstacle_speed << s.obstacle_accel << s.method << s.solver << s.seed
-    << s.world.width << s.world.height << s.world.robot_radius << s.world.dt << s.world.max_steps
-    << s.world.goal_tolerance << s.box.box_size.transpose() << s.box.start_offset << s.box.goal_offset
-    << s.box.lateral_jitter << s.box.box_travel << s.maze.obstacles << s.maze.min_radius << s.maze.max_radius
-    << s.maze.start_goal_distance << s.maze.clear_radius << s.experts.length_unit
-    << s.experts.goal.w_u << s.experts.goal.w_l << s.experts.goal.sigma << s.experts.goal.alpha
-    << s.experts.goal.gain << s.experts.goal.eta << s.experts.damper.metric << s.experts.damper.gain
-    << s.experts.curl.gain << s.experts.curl.damping << s.experts.curl.length
-    << s.experts.collision.epsilon << s.experts.collision.alpha << s.experts.collision.eta
-    << s.cost.horizon << s.cost.goal_weight << s.cost.collision_weight << s.cost.collision_length
-    << static_cast<int>(s.cost.policy) << s.cost.emphasis << s.cost.threads << s.blender.reg
-    << s.blender.reg_m << s.blender.expert_prior << s.blender.agent_prior
-    << static_cast<int>(s.blender.normalisation) << static_cast<int>(s.blender.distribution)
-    << s.blender.population << s.blender.elites << s.blender.iterations << s.blender.initial_spread
-    << s.blender.spread_floor << s.blender.warm_start_mix << s.blender.blackbox_algorithm
-    << s.blender.blackbox_evaluations << s.blender.blackbox_lower_log
-    << s.blender.blackbox_initial_step << s.blender.time_limit_s
-    << static_cast<int>(s.episode.mode) << s.episode.replan_every
-    << s.episode.real_time_factor << static_cast<int>(s.episode.latency.kind)
-    << s.episode.latency.factor << s.episode.latency.fixed_s << s.panda.dt << s.panda.max_steps
-    << s.panda.goal_tolerance << s.panda.obstacles << static_cast<int>(s.panda_dynamic_motion)
-    << s.panda.obstacle_radius << s.panda.obstacle_speed << s.panda_cost.goal_weight
-    << s.panda_cost.collision_weight << s.panda_cost.collision_length << s.panda_cost.rollout_dt
-    << s.panda_experts.goal.gain << s.panda_experts.goal.w_u << s.panda_experts.collision.epsilon
-    << s.panda_experts.collision.alpha << s.panda_experts.collision.eta << s.panda_experts.curl.gain
-    << s.panda_experts.collision_cutoff << s.mema.dt << s.mema.max_steps << s.mema.reference_offset_y
-    << s.mema.reference_radius << s.mema.reference_period << s.mema.obstacle_radius << s.mema.obstacle_speed
-    << s.mema.obstacle_travel << s.mema.seed_jitter << s.mema.tracking_tolerance
-    << static_cast<int>(s.mema_cost.combination) << s.mema_cost.tracking_weight
-    << s.mema_cost.collision_weight << s.mema_cost.collision_length << s.mema_cost.rollout_dt;
-  return o.str();
-}
+using nlohmann::json;
 
-TEST(RunConfig, DefaultsFileMatchesTheCode) {
-  RunSpec from_file;
-  apply_run_config_file(HIPBOT_SOURCE_DIR "/experiments/configs/run_defaults.yaml", from_file);
-  EXPECT_EQ(describe(from_file), describe(RunSpec{}));
-}
-
-TEST(RunConfig, ValuesApply) {
-  RunSpec spec;
-  apply_run_config("env: maze\nmaze: {obstacles: 20}\ncost: {horizon: 15, policy: emphasised}\n"
-                   "episode: {mode: async-sim, latency: {model: fixed, fixed_ms: 500}}\n", spec);
-  EXPECT_EQ(spec.env, "maze");
-  EXPECT_EQ(spec.maze.obstacles, 20);
-  EXPECT_EQ(spec.cost.horizon, 15);
-  EXPECT_EQ(spec.cost.policy, envs::RolloutPolicy::kEmphasised);
-  EXPECT_EQ(spec.episode.mode, blending::ExecutionMode::kAsyncSim);
-  EXPECT_EQ(spec.episode.latency.kind, blending::LatencyModel::Kind::kFixed);
-  EXPECT_DOUBLE_EQ(spec.episode.latency.fixed_s, 0.5);
-}
-
-TEST(RunConfig, BadFilesNameTheKeyAndChangeNothing) {
-  struct Case { const char* yaml; const char* key; };
-  const Case cases[] = {
-      {"horizon: 10", "horizon"},                       // unknown top-level key
-      {"world: {dt: -1}", "world.dt"},                  // out of range
-      {"world: {dt: fast}", "world.dt"},                // wrong type
-      {"world: {max_steps: 2.5}", "world.max_steps"},   // not an integer
-      {"world: 3", "world"},                            // not a mapping
-      {"experts: {curl: {gian: 3}}", "experts.curl.gian"},
-      {"env: mars", "env"},
-      {"dynamic: maybe", "dynamic"},
-      {"cost: {policy: greedy}", "cost.policy"},
-      {"hipbi: {population: 4, elites: 6}", "hipbi.elites"},
-      {"blackbox: {algorithm: nelder_mead}", "blackbox.algorithm"},
-      {"blackbox: {evaluations: 0}", "blackbox.evaluations"},
-      {"planner_time_limit_ms: 0", "planner_time_limit_ms"},
-      {"maze: {min_radius: 30, max_radius: 20}", "maze.max_radius"},
-      {"episode: {latency: {model: sometimes}}", "episode.latency.model"},
-      {"panda: {obstacles: 99}", "panda.obstacles"},
-      {"panda: {dynamic_motion: fast}", "panda.dynamic_motion"},
-      {"panda: {cost: {rollout_dt: 0}}", "panda.cost.rollout_dt"},
-      {"panda: {experts: {collision: {epsilon: -1}}}", "panda.experts.collision.epsilon"},
-      {"mema: {combination: mean}", "mema.combination"},
-      {"mema: {reference_radius: 0}", "mema.reference_radius"},
-      {"mema: {cost: {trackng_weight: 1}}", "mema.cost.trackng_weight"},
-      {"world: {dt: [1, 2", "config"},                  // malformed YAML
-  };
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.yaml);
-    RunSpec spec;
-    const std::string before = describe(spec);
-    try {
-      apply_run_config(c.yaml, spec);
-      ADD_FAILURE() << "accepted";
-    } catch (const ConfigError& error) {
-      EXPECT_EQ(std::string(error.what()).rfind(std::string(c.key) + ":", 0), 0u) << error.what();
-    }
-    EXPECT_EQ(describe(spec), before);
+std::string refusal(const std::string& yaml) {
+  try {
+    resolve_run_config(parse_yaml_config(yaml, "config"));
+  } catch (const ConfigError& error) {
+    return error.what();
   }
-  RunSpec spec;
-  EXPECT_THROW(apply_run_config_file("/nonexistent.yaml", spec), ConfigError);
+  return "accepted";
+}
+
+TEST(RunConfig, ShippedDefaultsFileIsTheSchemasOutput) {
+  std::ifstream in(HIPBOT_SOURCE_DIR "/experiments/configs/run_defaults.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), defaults_yaml()) << "regenerate: hipbot config --defaults > experiments/configs/run_defaults.yaml";
+}
+
+TEST(RunConfig, AFullDefaultsFileIsAccepted) {
+  const RunSpec spec = resolve_run_config(parse_yaml_config(defaults_yaml(), "defaults"));
+  EXPECT_EQ(spec.env, "box");
+  EXPECT_EQ(spec.method, "hipbot");
+  EXPECT_EQ(spec.horizon, 10);
+}
+
+TEST(RunConfig, KeysReachTheirSections) {
+  const RunSpec spec = resolve_run_config(parse_yaml_config(
+      "env: maze\nmaze: {obstacles: 20}\nrollout: {horizon: 15}\nplanner_time_limit_ms: 5\n", "config"));
+  EXPECT_EQ(spec.world_section().at("obstacles"), 20);
+  EXPECT_EQ(spec.horizon, 15);
+  EXPECT_DOUBLE_EQ(spec.planner_time_limit_ms, 5.0);
+  // .inf survives the tree (a JSON round trip) where a key allows it.
+  const RunSpec inf = resolve_run_config(json::parse(parse_yaml_config("hipbot: {reg_m: .inf, solver: sinkhorn_balanced}\n", "c").dump()));
+  EXPECT_EQ(inf.blender_section().at("reg_m"), ".inf");
+}
+
+TEST(RunConfig, RefusalsNameTheKey) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"env: mars\n", "env: unknown world 'mars'"},
+      {"method: hipbo\n", "method: unknown blender 'hipbo'"},
+      {"box: {world: {dt: -1}}\n", "box.world.dt: must be in (0, 1]"},
+      {"box: {world: {dt: .nan}}\n", "box.world.dt: must be a number"},
+      {"box: {obstacle_speed: 1e308}\n", "box.obstacle_speed: must be in [0, 10000]"},
+      {"box: {experts: {curl: {gain: .nan}}}\n", "box.experts.curl.gain: must be a number"},
+      {"seed: -1\n", "seed: must be in [0, "},
+      {"box: {width: 1}\nbox: {width: 2}\n", "box: duplicate key"},
+      {"world: {dt: 0.1}\n", "world.dt: moved to box.world.dt"},
+      {"solver: exact_lp\n", "solver: moved to hipbot.solver"},
+      {"cost: {horizon: 5}\n", "cost.horizon: moved to rollout.horizon"},
+      {"hipbot: {solver: exact_lp}\n", "hipbot.solver: 'exact_lp' does not solve unbalanced entropic problems"},
+      {"hipbot: {solver: sinkhorn_balanced}\n", "hipbot.solver: 'sinkhorn_balanced' does not solve"},
+      {"maze: {obstacles: 3}\n", "maze.obstacles: not used: the run's world is 'box'"},
+      {"env: mema\nmema: {}\nbox: {dynamic: true}\n", "box.dynamic: not used"},
+      {"env: panda\npanda: {obstacles: 51}\n", "panda.obstacles: must be in [0, 50]"},
+      {"method: rmpflow\nrollout: {horizon: 5}\n", "rollout.horizon: not used: rmpflow does not plan"},
+      {"hipbi: {population: 50}\n", "hipbi.population: not used: the run's method is 'hipbot'"},
+      {"episode: {latency: {fixed_ms: 30}}\n", "episode.latency.fixed_ms: not used in mode sync"},
+      {"box: {obstacle_speed: 20}\n", "box.obstacle_speed: not used with the section's other values"},
+      {"hipbi: {elites: 40}\nmethod: hipbi\n", "hipbi.elites: must be <= population"},
+      {"box: {world: 5}\n", "box.world: must be a mapping of keys to values"},
+      {"box: {wdth: 5}\n", "box.wdth: unknown key"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    SCOPED_TRACE(yaml);
+    const std::string said = refusal(yaml);
+    EXPECT_EQ(said.rfind(expected, 0), 0u) << said;
+  }
 }
 
 }  // namespace

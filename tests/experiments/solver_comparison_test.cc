@@ -6,7 +6,8 @@
 #include <sstream>
 
 #include "experiments/agreement.h"
-#include "experiments/episode_run.h"
+#include "experiments/run_spec.h"
+#include "blending/ot_blender.h"
 #include "experiments/solver_comparison.h"
 #include "solvers/solver_registry.h"
 
@@ -53,13 +54,10 @@ namespace {
 // `hipbot run --record-costs` then `hipbot agree`: the recorded problems read back to the same
 // numbers, and two independent exact solvers give the controller the same temperatures.
 TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
-  RunSpec spec;
-  spec.env = "maze";
-  spec.method = "hipbot";
-  spec.seed = 3;
-  spec.world.max_steps = 15;
+  RunSpec spec = resolve_run_config(
+      {{"env", "maze"}, {"method", "hipbot"}, {"seed", 3}, {"maze", {{"world", {{"max_steps", 15}}}}}});
   spec.record_costs_jsonl = ::testing::TempDir() + "/recorded_costs.jsonl";
-  const auto episode = run_spec_episode(spec);
+  const auto episode = run_episode(spec).episode.metrics;
   std::ifstream in(spec.record_costs_jsonl);
   const std::vector<SolveRequest> problems = read_problem_lines(in);
   ASSERT_EQ(static_cast<int>(problems.size()), episode.plans);
@@ -67,7 +65,7 @@ TEST(Agreement, RecordedProblemsRoundTripAndExactSolversAgree) {
   EXPECT_EQ(problem_to_json(problems[0].problem, "x"),
             problem_to_json(parse_solve_request(problem_to_json(problems[0].problem, "x")).problem, "x"));
   EXPECT_EQ(problems[0].solver, "sinkhorn_unbalanced");
-  EXPECT_DOUBLE_EQ(problems[0].problem.reg, spec.blender.reg);
+  EXPECT_DOUBLE_EQ(problems[0].problem.reg, blending::OtBlenderOptions{}.reg);
 
   const AgreementReport report = agree(problems, {"sinkhorn_unbalanced", "newton_cholmod"});
   ASSERT_EQ(report.solvers.size(), 2u);
@@ -105,11 +103,9 @@ TEST(Agreement, AnUnreadableLineIsNamed) {
 }
 
 TEST(Agreement, RecordingNeedsTheHipbotMethod) {
-  RunSpec spec;
-  spec.method = "rmpflow";
-  spec.world.max_steps = 5;
+  RunSpec spec = resolve_run_config({{"method", "rmpflow"}, {"box", {{"world", {{"max_steps", 5}}}}}});
   spec.record_costs_jsonl = ::testing::TempDir() + "/never.jsonl";
-  EXPECT_THROW(run_spec_episode(spec), std::invalid_argument);
+  EXPECT_THROW(run_episode(spec), std::invalid_argument);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <set>
 #include <thread>
 
-#include "experiments/run_config.h"
+#include "experiments/run_spec.h"
 #include "experiments/sweep.h"
 
 namespace hipbot::experiments {
@@ -22,10 +22,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const char* kSmall = R"(name: small
-base: {world: {max_steps: 150}}
+base: {box: {world: {max_steps: 150}}, maze: {world: {max_steps: 150}}}
 variants:
   - {method: rmpflow}
-  - {method: hipbot, cost: {horizon: 10}}
+  - {method: hipbot, rollout: {horizon: 10}}
 grid:
   env: [box, maze]
 seeds: {first: 3, count: 6}
@@ -63,10 +63,10 @@ TEST(Sweep, ExpandsVariantsGridAndSeeds) {
   EXPECT_EQ(keys.size(), e.episodes.size());
   const Episode& first = e.episodes.front();
   EXPECT_EQ(first.params.at("seed"), 3);
-  EXPECT_EQ(first.spec.world.max_steps, 150);
+  EXPECT_EQ(first.spec.world_section().at("world").at("max_steps"), 150);
   EXPECT_EQ(first.spec.method, "rmpflow");
   EXPECT_EQ(e.episodes[6].spec.env, "maze");
-  EXPECT_EQ(e.episodes.back().spec.cost.horizon, 10);
+  EXPECT_EQ(e.episodes.back().spec.horizon, 10);
 }
 
 TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
@@ -74,18 +74,22 @@ TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
   const Case cases[] = {
       {"nme: x", "nme"},
       {"grid: {env: box}", "grid.env"},
-      {"grid: {cost.horizon: [5, 0]}", "cost.horizon"},
-      {"variants: [{method: hipbot, cost: {horizn: 3}}]", "cost.horizn"},
-      {"base: {world: {dt: -1}}", "world.dt"},
+      {"grid: {rollout.horizon: [5, 0]}", "rollout.horizon"},
+      {"variants: [{method: hipbot, box: {cost: {horizn: 3}}}]", "box.cost.horizn"},
+      {"base: {box: {world: {dt: -1}}}", "box.world.dt"},
+      {"base: {world: {dt: 0.1}}", "world.dt"},
+      {"grid: {seed: [1, 2]}", "grid.seed"},
+      {"variants: [{method: rmpflow, rollout: {horizon: 5}}]", "rollout.horizon"},
+      {"variants: [{method: hipbot, hipbot: {solver: exact_lp}}]", "hipbot.solver"},
       {"seeds: {count: 0}", "seeds.count"},
       {"seeds: {firs: 1}", "seeds.firs"},
       {"variants: []", "variants"},
       {"variants: [{method: hipbo}]", "method"},
-      {"variants: [{method: hipbot, solver: sinkhorn_fast}]", "solver"},
+      {"variants: [{method: hipbot, hipbot: {solver: sinkhorn_fast}}]", "hipbot.solver"},
       {"name: [1, 2]", "name"},
       {"seeds: {count: 2000000}", "seeds.count"},
       {"seeds: {first: 9223372036854775807, count: 2}", "seeds.first"},
-      {"grid: {seed: [1, 2], cost.horizon: [1, 2, 3]}\nvariants: [{}, {}]\n"
+      {"grid: {box.obstacle_speed: [1, 2], rollout.horizon: [1, 2, 3]}\nvariants: [{}, {}]\n"
        "seeds: {count: 200000}", "seeds.count"},
       {"grid: {{a: 1}: [1]}", "grid"},
   };
@@ -150,7 +154,7 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
   const Experiment other = load_experiment(std::string(kSmall) + "# changed\n");
   EXPECT_THROW(run_sweep(other, whole.string(), quiet()), ConfigError);
   const fs::path foreign = fresh_dir("foreign");
-  run_sweep(load_experiment("variants: [{method: rmpflow}]\nbase: {world: {max_steps: 5}}\n"),
+  run_sweep(load_experiment("variants: [{method: rmpflow}]\nbase: {box: {world: {max_steps: 5}}}\n"),
             foreign.string(), quiet());
   EXPECT_THROW(merge_sweeps({shards[0], foreign.string()}, merged.string()), ConfigError);
   for (const auto& dir : {whole, merged, foreign}) fs::remove_all(dir);
@@ -162,7 +166,7 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
     return json{{"key", std::to_string(seed)},
                 {"params", {{"method", "hipbot"}, {"seed", seed}}},
                 {"status", "ok"},
-                {"metrics", {{"success", success}, {"safe", safe}, {"d2g", d2g}, {"steps", steps}, {"planning_hz", hz}}}};
+                {"metrics", {{"env", "box"}, {"success", success}, {"safe", safe}, {"d2g", d2g}, {"steps", steps}, {"planning_hz", hz}}}};
   };
   std::vector<json> rows{row(1, true, true, 10.0, 100, 1000.0), row(2, false, true, 20.0, 500, 3000.0),
                          row(3, false, false, 30.0, 300, 2000.0)};

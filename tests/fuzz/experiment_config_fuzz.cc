@@ -1,10 +1,11 @@
 // Fuzz target: the experiment-config reader (load_experiment) and the run-config reader it uses
-// (apply_run_config). A refusal is a ConfigError naming the key; anything else escaping, a
+// (resolve_run_config). A refusal is a ConfigError naming the key; anything else escaping, a
 // crash, a hang or a sanitizer report is a finding.
 #include <cstdint>
 #include <string>
 
-#include "experiments/run_config.h"
+#include "experiments/config_tree.h"
+#include "experiments/run_spec.h"
 #include "experiments/sweep.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -14,9 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)load_experiment(text);
   } catch (const ConfigError&) {
   }
-  RunSpec spec;
   try {
-    apply_run_config(text, spec);
+    (void)resolve_run_config(parse_yaml_config(text, "config"));
   } catch (const ConfigError&) {
   }
   return 0;

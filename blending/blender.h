@@ -1,0 +1,69 @@
+#pragma once
+// The blender interface, built like the solver interface (solvers/solver.h): a blender turns what
+// the planner sees (a PlanningProblem: n experts x m agents) into temperatures beta (n x m).
+// plan() is non-virtual: it starts the plan's wall-time budget, runs the blender's do_plan(),
+// checks what came back (size, finite, non-negative, every agent some temperature) and falls
+// back to the beta in force when the plan is unusable. Each plan returns its own PlanResult, so
+// nothing is read back from blender state afterwards.
+//
+// A plan cut by the budget: do_plan returns its best beta so far with PlanOutcome::kLimited, or,
+// when it has nothing usable yet, kFellBack; a fallback keeps the beta in force (counted in
+// EpisodeMetrics::plan_fallbacks, cut plans in plans_limited).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "blending/planning_problem.h"
+#include "solvers/ot_problem.h"
+#include "solvers/solver.h"
+
+namespace hipbot::blending {
+
+// Used as planned, used although cut short (an iteration or time limit), or not used (the beta
+// in force stays).
+enum class PlanOutcome { kOk, kLimited, kFellBack };
+
+struct PlanResult {
+  Eigen::MatrixXd beta;  // n x m
+  PlanOutcome outcome = PlanOutcome::kOk;
+  std::string message = "ok";
+  // Blenders that pose an OT problem: the problem as handed to the solver (normalised costs,
+  // warm start), e.g. for `hipbot run --record-costs`.
+  std::optional<solvers::OtProblem> ot_problem;
+};
+
+// What every blender is built with, besides its own options section.
+struct BlenderContext {
+  std::uint64_t seed = 0;  // samplers' seed
+  // Wall-time budget of one plan in seconds, rollouts included; inf = none.
+  double time_limit_s = std::numeric_limits<double>::infinity();
+};
+
+class Blender {
+ public:
+  virtual ~Blender() = default;
+  Blender(const Blender&) = delete;
+  Blender& operator=(const Blender&) = delete;
+
+  // Temperatures (n x m) for `problem`; `current` (n x m) is the beta in force (warm starts,
+  // fallback). Not thread-safe: a blender keeps its own warm-start state.
+  PlanResult plan(const PlanningProblem& problem, const Eigen::MatrixXd& current);
+  // False for a fixed blend: the controller loop then never calls plan().
+  virtual bool plans() const { return true; }
+
+ protected:
+  explicit Blender(const BlenderContext& context) : context_(context) {}
+  const BlenderContext& context() const { return context_; }
+
+ private:
+  // Fills result.beta, outcome and message; for kFellBack, beta is ignored.
+  virtual void do_plan(const PlanningProblem& problem, const Eigen::MatrixXd& current,
+                       const solvers::SolveClock& clock, PlanResult& result) = 0;
+
+  BlenderContext context_;
+};
+
+}  // namespace hipbot::blending

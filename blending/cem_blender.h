@@ -1,0 +1,46 @@
+#pragma once
+// hipbi: the HiPBI baseline. A cross-entropy search over beta scored by the planning problem's
+// blended_cost (one rollout of the blend), with the sampler of solvers/cross_entropy.h that
+// cem_uot also uses. Each plan starts from the previous mean moved towards the uniform blend.
+
+#include <memory>
+
+#include "blending/blender_registry.h"
+#include "solvers/cross_entropy.h"
+
+namespace hipbot::blending {
+
+enum class CemDistribution { kDirichlet, kLogNormal };
+
+struct CemBlenderOptions {
+  CemDistribution distribution = CemDistribution::kDirichlet;
+  int population = 30;
+  int elites = 6;
+  int iterations = 3;
+  // Dirichlet: 1 / concentration; log-normal: std of log beta. 0.05 (concentration 20): on the
+  // static box and maze, 20 seeds, h = 25 / 50, spread 1.0 succeeded 100 / 40 % (box) and
+  // 40 / 35 % (maze), spread 0.05 100 / 100 % and 80 / 95 %.
+  double initial_spread = 0.05;
+  double spread_floor = 0.02;  // lower bound on the refitted spread; 0 allows a point mass
+  // Warm start: each plan starts from the previous mean moved this far towards the uniform blend
+  // (all temperatures equal). Without it a Dirichlet mean that reached a vertex (one expert) can
+  // never leave it: its other concentrations vanish.
+  double warm_start_mix = 0.1;
+};
+
+class CemBlender final : public Blender {
+ public:
+  CemBlender(CemBlenderOptions options, const BlenderContext& context);
+
+ private:
+  void do_plan(const PlanningProblem& problem, const Eigen::MatrixXd& current,
+               const solvers::SolveClock& clock, PlanResult& result) override;
+
+  CemBlenderOptions options_;
+  solvers::CrossEntropySearch search_;  // keeps its random stream across plans
+  Eigen::MatrixXd mean_;  // warm start: the last plan's mean (Dirichlet: columns on the simplex)
+};
+
+std::unique_ptr<BlenderType> make_cem_blender_type();
+
+}  // namespace hipbot::blending

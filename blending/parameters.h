@@ -1,0 +1,271 @@
+#pragma once
+// Parameter schemas: every key of a parameter struct is stated once (its dotted name, the member
+// it sets, its range and its meaning). The config reader, the defaults file (`hipbot config
+// --defaults`), `hipbot worlds|blenders --json` and every check derive from that statement.
+//
+// A config section is a JSON object (YAML files are converted once, experiments/config_tree.h).
+// Values: numbers as JSON numbers, and the infinities as the strings ".inf" / "-.inf" (YAML's
+// spelling, which survives a JSON round trip). NaN is never a value; an infinity only where the
+// key's range is closed at it. Every refusal is a ConfigError "<full.dotted.key>: reason".
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace hipbot::blending {
+
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// The values a number key takes: [min, max] with either end open; an infinite end that is
+// closed admits the infinity itself.
+struct NumberRange {
+  double min = 0.0;
+  double max = kUnbounded;
+  bool min_open = false;
+  bool max_open = false;
+
+  bool contains(double x) const;
+  std::string text() const;  // "(0, 1e+04]"
+};
+// (0, max] and [0, max]: most physical quantities.
+inline NumberRange positive(double max) { return {0.0, max, true, false}; }
+inline NumberRange non_negative(double max) { return {0.0, max, false, false}; }
+inline NumberRange closed(double min, double max) { return {min, max, false, false}; }
+
+// One name per value of an enum, in the order they are listed.
+template <typename Enum>
+using NameTable = std::vector<std::pair<Enum, const char*>>;
+
+template <typename Enum>
+std::string_view name_of(const NameTable<Enum>& table, Enum value) {
+  for (const auto& [v, name] : table) {
+    if (v == value) return name;
+  }
+  return "unknown";
+}
+std::string join_names(const std::vector<std::string>& names, const char* separator = " | ");
+
+// A number from a config value: a JSON number, or ".inf" / "-.inf"; false for anything else.
+bool config_number(const nlohmann::json& value, double& x);
+// The config value of x: a JSON number, or ".inf" / "-.inf".
+nlohmann::json config_value(double x);
+
+// One key of a section, type-erased; its default is the value in the default-constructed struct.
+struct KeyInfo {
+  std::string name;     // dotted, relative to the section
+  std::string type;     // number | integer | flag | choice | text
+  std::string range;    // "(0, 1]", "a | b", ...
+  std::string meaning;
+  nlohmann::json default_value;
+};
+
+// What a section exposes without its struct: its keys, validation and defaults.
+class SectionSchema {
+ public:
+  virtual ~SectionSchema() = default;
+  virtual std::vector<KeyInfo> keys() const = 0;
+  // Throws ConfigError naming `path`.key for an unknown key, a wrong type or a value out of range.
+  virtual void validate(const nlohmann::json& section, const std::string& path) const = 0;
+  // The section at its defaults, nested by the dotted names.
+  nlohmann::json defaults() const;
+  // The section at its defaults as YAML lines indented by `indent`, each with its meaning.
+  std::string defaults_yaml(int indent) const;
+  bool has_key(const std::string& dotted) const;
+};
+
+// The dotted names of the leaves of a section ({"a": {"b": 1}} -> "a.b").
+std::vector<std::string> leaf_keys(const nlohmann::json& section);
+// The value at a dotted name, or null.
+const nlohmann::json* find_dotted(const nlohmann::json& section, const std::string& dotted);
+// Sets `dotted` in `section` (creating the mappings on the way). Throws ConfigError when a
+// prefix of it holds a value, not a mapping.
+void set_dotted(nlohmann::json& section, const std::string& dotted, nlohmann::json value);
+
+template <typename T>
+struct NonDeduced {
+  using type = T;
+};
+
+template <typename T>
+class Schema final : public SectionSchema {
+ public:
+  template <typename V>
+  using Field = std::function<V&(T&)>;
+
+  Schema& number(std::string name, Field<double> field, NumberRange range, std::string meaning) {
+    const std::string range_text = range.text();
+    add(std::move(name), "number", range_text, std::move(meaning),
+        [field, range, range_text](T& t, const nlohmann::json& v, const std::string& where) {
+          double x;
+          if (!config_number(v, x)) fail(where, "must be a number (got " + v.dump() + ")");
+          if (!range.contains(x)) {
+            fail(where, "must be in " + range_text + " (got " + config_value(x).dump() + ")");
+          }
+          field(t) = x;
+        },
+        [field](const T& t) { return config_value(field(const_cast<T&>(t))); });
+    return *this;
+  }
+
+  template <typename Int>
+  Schema& integer(std::string name, Field<Int> field, long long min, long long max, std::string meaning) {
+    const std::string range_text = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    add(std::move(name), "integer", range_text, std::move(meaning),
+        [field, min, max, range_text](T& t, const nlohmann::json& v, const std::string& where) {
+          if (!v.is_number_integer()) fail(where, "must be an integer (got " + v.dump() + ")");
+          // Compared as signed and unsigned apart: a huge unsigned value must not wrap.
+          const bool fits = v.is_number_unsigned()
+                                ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(max)
+                                : v.get<long long>() >= min && v.get<long long>() <= max;
+          if (!fits) fail(where, "must be in " + range_text + " (got " + v.dump() + ")");
+          field(t) = static_cast<Int>(v.get<long long>());
+        },
+        [field](const T& t) { return nlohmann::json(field(const_cast<T&>(t))); });
+    return *this;
+  }
+
+  Schema& flag(std::string name, Field<bool> field, std::string meaning) {
+    add(std::move(name), "flag", "true | false", std::move(meaning),
+        [field](T& t, const nlohmann::json& v, const std::string& where) {
+          if (!v.is_boolean()) fail(where, "must be true or false (got " + v.dump() + ")");
+          field(t) = v.get<bool>();
+        },
+        [field](const T& t) { return nlohmann::json(field(const_cast<T&>(t))); });
+    return *this;
+  }
+
+  // Free text; `check` (if set) returns "" or the reason a value is refused.
+  Schema& text(std::string name, Field<std::string> field, std::string range, std::string meaning,
+               std::function<std::string(const std::string&)> check = {}) {
+    add(std::move(name), "text", std::move(range), std::move(meaning),
+        [field, check](T& t, const nlohmann::json& v, const std::string& where) {
+          if (!v.is_string()) fail(where, "must be a string (got " + v.dump() + ")");
+          if (check) {
+            const std::string reason = check(v.get<std::string>());
+            if (!reason.empty()) fail(where, reason);
+          }
+          field(t) = v.get<std::string>();
+        },
+        [field](const T& t) { return nlohmann::json(field(const_cast<T&>(t))); });
+    return *this;
+  }
+
+  template <typename Enum>
+  Schema& choice(std::string name, typename NonDeduced<Field<Enum>>::type field, NameTable<Enum> table,
+                 std::string meaning) {
+    std::vector<std::string> names;
+    for (const auto& entry : table) names.emplace_back(entry.second);
+    const std::string range_text = join_names(names);
+    add(std::move(name), "choice", range_text, std::move(meaning),
+        [field, table, range_text](T& t, const nlohmann::json& v, const std::string& where) {
+          if (v.is_string()) {
+            for (const auto& [value, n] : table) {
+              if (v.get<std::string>() == n) {
+                field(t) = value;
+                return;
+              }
+            }
+          }
+          fail(where, "unknown value " + v.dump() + " (one of " + range_text + ")");
+        },
+        [field, table](const T& t) { return nlohmann::json(std::string(name_of(table, field(const_cast<T&>(t))))); });
+    return *this;
+  }
+
+  // A check across keys, run after every key was read: "" or "<key>: reason" (key relative).
+  Schema& check(std::function<std::string(const T&)> cross_check) {
+    checks_.push_back(std::move(cross_check));
+    return *this;
+  }
+
+  // Reads `section` on top of `value` (all or nothing). Throws ConfigError.
+  void read(const nlohmann::json& section, const std::string& path, T& value) const {
+    if (section.is_null()) return;
+    if (!section.is_object()) fail(path.empty() ? "config" : path, "must be a mapping of keys to values");
+    T next = value;
+    for (const std::string& key : leaf_keys(section)) {
+      const Key* k = find(key);
+      if (k == nullptr) fail(join(path, key), unknown_key_reason(key));
+      k->read(next, *find_dotted(section, key), join(path, key));
+    }
+    for (const auto& c : checks_) {
+      const std::string reason = c(next);
+      if (!reason.empty()) throw ConfigError(path.empty() ? reason : path + "." + reason);
+    }
+    value = std::move(next);
+  }
+  T parse(const nlohmann::json& section, const std::string& path) const {
+    T value{};
+    read(section, path, value);
+    return value;
+  }
+
+  std::vector<KeyInfo> keys() const override {
+    const T defaults{};
+    std::vector<KeyInfo> out;
+    for (const Key& k : keys_) out.push_back({k.name, k.type, k.range, k.meaning, k.write(defaults)});
+    return out;
+  }
+  void validate(const nlohmann::json& section, const std::string& path) const override {
+    T scratch{};
+    read(section, path, scratch);
+  }
+
+ private:
+  struct Key {
+    std::string name, type, range, meaning;
+    std::function<void(T&, const nlohmann::json&, const std::string&)> read;
+    std::function<nlohmann::json(const T&)> write;
+  };
+
+  [[noreturn]] static void fail(const std::string& where, const std::string& reason) {
+    throw ConfigError(where + ": " + reason);
+  }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  void add(std::string name, std::string type, std::string range, std::string meaning,
+           std::function<void(T&, const nlohmann::json&, const std::string&)> read,
+           std::function<nlohmann::json(const T&)> write) {
+    if (find(name) != nullptr) throw std::logic_error("schema: key '" + name + "' stated twice");
+    keys_.push_back({std::move(name), std::move(type), std::move(range), std::move(meaning), std::move(read),
+                     std::move(write)});
+  }
+  const Key* find(const std::string& name) const {
+    for (const Key& k : keys_) {
+      if (k.name == name) return &k;
+    }
+    return nullptr;
+  }
+  // A mapping where a value belongs, a value where a mapping belongs, or a name nobody states.
+  std::string unknown_key_reason(const std::string& key) const {
+    for (const Key& k : keys_) {
+      if (key.rfind(k.name + ".", 0) == 0) return "must be a value, not a mapping";
+      if (k.name.rfind(key + ".", 0) == 0) return "must be a mapping of keys to values";
+    }
+    const size_t dot = key.rfind('.');
+    const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot + 1);
+    std::set<std::string> here;
+    for (const Key& k : keys_) {
+      if (k.name.rfind(parent, 0) == 0) here.insert(k.name.substr(parent.size(), k.name.find('.', parent.size()) - parent.size()));
+    }
+    return "unknown key (known here: " + join_names({here.begin(), here.end()}, ", ") + ")";
+  }
+
+  std::vector<Key> keys_;
+  std::vector<std::function<std::string(const T&)>> checks_;
+};
+
+}  // namespace hipbot::blending

@@ -1,0 +1,85 @@
+#include "envs/mema/unit.h"
+
+#include <ostream>
+
+#include "envs/mema/episode.h"
+
+namespace hipbot::envs {
+namespace {
+
+using blending::non_negative;
+using blending::positive;
+
+struct MemaUnitConfig {
+  MemaWorldConfig world;
+  MemaCostParams cost;  // its horizon is the run's rollout.horizon
+};
+
+void write_trajectory(const MemaEpisodeResult& result, std::ostream& out) {
+  out << "time,tracking_error_left,tracking_error_right,torso,collision\n";
+  for (const auto& p : result.trajectory) {
+    out << p.time << ',' << p.tracking_error[0] << ',' << p.tracking_error[1] << ',' << p.torso << ','
+        << (p.collision ? 1 : 0) << '\n';
+  }
+}
+
+class MemaWorldUnit final : public blending::WorldUnit<MemaUnitConfig> {
+ public:
+  using WorldUnit::WorldUnit;
+
+ private:
+  blending::EpisodeOutcome run_episode(const MemaUnitConfig& c, const blending::EpisodeSetup& setup,
+                                       blending::Blender& blender) const override {
+    const MemaWorld world(DualArmModel{default_panda_model()}, c.world, setup.seed);
+    const MemaExpertBank bank;
+    MemaCostParams cost = c.cost;
+    cost.horizon = setup.horizon;
+    const MemaRolloutEvaluator evaluator(bank, cost);
+    blending::EpisodeOptions options = setup.episode;
+    options.record_trajectory = setup.trajectory != nullptr;
+    const MemaEpisodeResult result = run_mema_episode(world, bank, evaluator, blender, options, setup.on_plan);
+    if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
+    return {result.metrics,
+            {{"combination", std::string(blending::to_string(c.cost.combination))},
+             {"tracking_error", result.metrics.tracking_error}}};
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<blending::World> make_mema_world_unit() {
+  using C = MemaUnitConfig;
+  blending::Schema<C> s;
+  s.number("dt", [](C& c) -> double& { return c.world.dt; }, positive(1.0), "control and simulation step, s")
+      .integer<int>("max_steps", [](C& c) -> int& { return c.world.max_steps; }, 1, 10'000'000,
+                    "the episode's length: tracking runs for all of it")
+      .number("reference_offset_y", [](C& c) -> double& { return c.world.reference_offset_y; }, non_negative(10.0),
+              "each reference circle's centre this far left / right of the middle, m")
+      .number("reference_radius", [](C& c) -> double& { return c.world.reference_radius; }, positive(10.0), "m")
+      .number("reference_period", [](C& c) -> double& { return c.world.reference_period; }, positive(1e4),
+              "s per turn; the circles overlap and run in antiphase")
+      .number("obstacle_radius", [](C& c) -> double& { return c.world.obstacle_radius; }, positive(1.0), "m")
+      .number("obstacle_speed", [](C& c) -> double& { return c.world.obstacle_speed; }, non_negative(10.0),
+              "m/s, vertical, bouncing")
+      .number("obstacle_travel", [](C& c) -> double& { return c.world.obstacle_travel; }, non_negative(10.0),
+              "m about its centre height")
+      .number("seed_jitter", [](C& c) -> double& { return c.world.seed_jitter; }, non_negative(1.0),
+              "m, seed-drawn offsets of the circles' and the obstacle's centres")
+      .number("tracking_tolerance", [](C& c) -> double& { return c.world.tracking_tolerance; }, positive(10.0),
+              "success: no collision and both mean tracking errors within this, m")
+      .choice("combination", [](C& c) -> blending::AgentCombination& { return c.cost.combination; },
+              blending::kAgentCombinationNames,
+              "argmin: (sum_j M_j)^+ sum_j f_j; paper_sum: sum_j M_j^+ f_j")
+      .number("cost.tracking_weight", [](C& c) -> double& { return c.cost.tracking_weight; }, non_negative(1e6),
+              "w_t per m")
+      .number("cost.collision_weight", [](C& c) -> double& { return c.cost.collision_weight; }, non_negative(1e6), "w_c")
+      .number("cost.collision_length", [](C& c) -> double& { return c.cost.collision_length; }, positive(10.0), "l, m")
+      .number("cost.rollout_dt", [](C& c) -> double& { return c.cost.rollout_dt; }, positive(1.0),
+              "s per rollout step");
+  return std::make_unique<MemaWorldUnit>(
+      blending::WorldInfo{"mema", "two Panda arms on a torso lift tracking antiphase circles past a moving obstacle",
+                          "m", 2, {"time", "tracking_error_left", "tracking_error_right", "torso", "collision"}},
+      std::move(s));
+}
+
+}  // namespace hipbot::envs

@@ -1,0 +1,13 @@
+#pragma once
+// The two-arm MEMA world as a registered unit (`mema`): its config section holds the world
+// (references, obstacle; m, s), the agents' combination and the rollout cost.
+
+#include <memory>
+
+#include "blending/world.h"
+
+namespace hipbot::envs {
+
+std::unique_ptr<blending::World> make_mema_world_unit();
+
+}  // namespace hipbot::envs

@@ -1,0 +1,13 @@
+#pragma once
+// The Panda box-to-box world as a registered unit (`panda`): its config section holds the world
+// (m, s), the Panda experts and the rollout cost.
+
+#include <memory>
+
+#include "blending/world.h"
+
+namespace hipbot::envs {
+
+std::unique_ptr<blending::World> make_panda_world_unit();
+
+}  // namespace hipbot::envs

@@ -1,0 +1,106 @@
+#include "experiments/config_tree.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace hipbot::experiments {
+namespace {
+
+using blending::ConfigError;
+using nlohmann::json;
+
+json scalar(const YAML::Node& node) {
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!") return text;  // quoted
+  static const std::regex integer(R"([-+]?[0-9]+)");
+  static const std::regex number(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
+  if (std::regex_match(text, integer)) {
+    errno = 0;
+    const long long x = std::strtoll(text.c_str(), nullptr, 10);
+    if (errno != ERANGE) return x;
+    if (text[0] != '-') {
+      errno = 0;
+      const unsigned long long u = std::strtoull(text.c_str(), nullptr, 10);
+      if (errno != ERANGE) return u;
+    }
+    return text;  // too large for an integer: refused by the key's type check
+  }
+  if (std::regex_match(text, number)) {
+    const double x = std::strtod(text.c_str(), nullptr);
+    if (std::isinf(x)) return text;  // overflows: refused as "must be a number"
+    return x;
+  }
+  if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf") return ".inf";
+  if (text == "-.inf" || text == "-.Inf" || text == "-.INF") return "-.inf";
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return ".nan";
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  if (text == "null" || text == "Null" || text == "NULL" || text == "~" || text.empty()) return nullptr;
+  return text;
+}
+
+json convert(const YAML::Node& node, const std::string& where) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      json object = json::object();
+      for (const auto& entry : node) {
+        if (!entry.first.IsScalar()) throw ConfigError((where.empty() ? "config" : where) + ": keys must be plain names");
+        const std::string key = entry.first.Scalar();
+        const std::string path = where.empty() ? key : where + "." + key;
+        if (object.contains(key)) throw ConfigError(path + ": duplicate key");
+        object[key] = convert(entry.second, path);
+      }
+      return object;
+    }
+    case YAML::NodeType::Sequence: {
+      json array = json::array();
+      size_t k = 0;
+      for (const auto& item : node) array.push_back(convert(item, where + "[" + std::to_string(k++) + "]"));
+      return array;
+    }
+    case YAML::NodeType::Scalar: return scalar(node);
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+
+json parse_yaml_config(const std::string& text, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(what + ": malformed YAML: " + error.what());
+  }
+  try {
+    json tree = convert(root, "");
+    return tree.is_null() ? json::object() : tree;  // an empty file changes nothing
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(what + ": unexpected YAML shape: " + error.what());
+  }
+}
+
+json read_yaml_config_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(what + ": cannot read '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_yaml_config(text.str(), what + " '" + path + "'");
+}
+
+json parse_yaml_scalar(const std::string& text) {
+  try {
+    const YAML::Node node = YAML::Load(text);
+    if (node.IsScalar()) return scalar(node);
+  } catch (const YAML::Exception&) {
+  }
+  return text;
+}
+
+}  // namespace hipbot::experiments

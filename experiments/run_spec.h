@@ -1,0 +1,65 @@
+#pragma once
+// One episode's configuration (`hipbot run`, and every episode of a sweep) and how it runs.
+//
+// A run config is one tree (YAML file, `--set key=value`, an experiment cell) with
+//   env, method, seed, planner_time_limit_ms, rollout.horizon   generic keys
+//   episode: {...}                                              the controller loop (all worlds)
+//   <world>: {...}     one section per registered world (hipbot worlds), named after it
+//   <blender>: {...}   one section per registered blender (hipbot blenders), named after it
+// `hipbot config --defaults` prints every key at its default with its range and meaning
+// (experiments/configs/run_defaults.yaml is that output). Keys of the old layout are refused
+// with a message naming their new place (README "Config keys").
+//
+// Refused (ConfigError "key: reason"): unknown keys, wrong types, values out of range, NaN, and
+// any key set to a value other than its default that the run does not use: another world's or
+// blender's section, rollout.horizon and planner_time_limit_ms for a blender that does not plan,
+// episode keys the mode does not use, and the world's keys its other values make moot.
+
+#include <cstdint>
+#include <iosfwd>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "blending/blender_registry.h"
+#include "blending/world.h"
+
+namespace hipbot::experiments {
+
+using blending::ConfigError;
+
+struct RunSpec {
+  std::string env = "box";
+  std::string method = "hipbot";
+  std::uint64_t seed = 7;  // world, noise and sampler seed
+  double planner_time_limit_ms = std::numeric_limits<double>::infinity();
+  int horizon = 10;  // rollout steps
+  blending::EpisodeOptions episode;
+  nlohmann::json config = nlohmann::json::object();  // the tree as given (validated)
+  std::string trajectory_csv;      // empty: not written
+  std::string record_costs_jsonl;  // blenders that pose OT problems: one `hipbot solve` line per plan
+
+  const blending::World& world() const;
+  const blending::BlenderType& blender() const;
+  // The chosen world's and blender's sections as given (empty objects when absent).
+  nlohmann::json world_section() const;
+  nlohmann::json blender_section() const;
+};
+
+// Reads and checks a whole run config. Throws ConfigError.
+RunSpec resolve_run_config(const nlohmann::json& config);
+// Every key at its default, as YAML with ranges and meanings.
+std::string defaults_yaml();
+
+struct RunOutcome {
+  blending::EpisodeOutcome episode;
+  nlohmann::json row;  // the metrics row (`hipbot run --json`, results.jsonl)
+};
+// Runs the episode; writes the trajectory and recorded costs when asked. Throws
+// std::invalid_argument naming the field for an unwritable file, std::runtime_error for a world
+// that cannot be set up.
+RunOutcome run_episode(const RunSpec& spec);
+
+void print_outcome(const RunSpec& spec, const RunOutcome& outcome, std::ostream& out);
+
+}  // namespace hipbot::experiments
