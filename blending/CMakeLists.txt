@@ -6,13 +6,11 @@ hipbot_module(blending
     agent_blend.cc
     parameters.cc
     blender.cc
-    blender_registry.cc
     builtin_blenders.cc
     fixed_blender.cc
     ot_blender.cc
     cem_blender.cc
     control_loop.cc
-    world.cc
     thread_pool.cc
   PUBLIC_DEPS hipbot::experts hipbot::solvers Threads::Threads nlohmann_json::nlohmann_json
 )

@@ -5,7 +5,6 @@
 // `hipbot blenders` lists them.
 
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "blending/blender.h"
+#include "blending/named_registry.h"
 #include "blending/parameters.h"
 #include "solvers/ot_problem.h"
 
@@ -65,29 +65,12 @@ class BlenderUnit : public BlenderType {
   Schema<Options> schema_;
 };
 
-class BlenderRegistry {
+class BlenderRegistry final : public NamedRegistry<BlenderType> {
  public:
-  // The process-wide registry, with the built-in blenders.
+  // The process-wide registry, with the built-in blenders (builtin_blenders.cc): rmpflow,
+  // hipbot, hipbi and, built with NLopt, nlopt_blackbox.
   static BlenderRegistry& instance();
-
-  BlenderRegistry() = default;
-  BlenderRegistry(const BlenderRegistry&) = delete;
-  BlenderRegistry& operator=(const BlenderRegistry&) = delete;
-
-  // Throws std::invalid_argument when the name is taken.
-  void add(std::unique_ptr<BlenderType> type);
-  const BlenderType* find(std::string_view name) const;  // null when unknown
-  // Throws ConfigError "method: unknown blender 'x' (known: ...)".
-  const BlenderType& get(std::string_view name) const;
-  std::vector<const BlenderType*> entries() const;  // sorted by name
-  std::vector<std::string> names() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<std::unique_ptr<BlenderType>> types_;
+  BlenderRegistry() : NamedRegistry("blender", "method") {}
 };
-
-// rmpflow, hipbot, hipbi and (built with NLopt) nlopt_blackbox.
-void register_builtin_blenders(BlenderRegistry& registry);
 
 }  // namespace hipbot::blending

@@ -10,13 +10,18 @@
 
 namespace hipbot::blending {
 
-void register_builtin_blenders(BlenderRegistry& registry) {
-  registry.add(make_fixed_blender_type());
-  registry.add(make_ot_blender_type());
-  registry.add(make_cem_blender_type());
+BlenderRegistry& BlenderRegistry::instance() {
+  static BlenderRegistry* registry = [] {
+    auto* r = new BlenderRegistry();  // never destroyed: blenders may be looked up at exit
+    r->add(make_fixed_blender_type());
+    r->add(make_ot_blender_type());
+    r->add(make_cem_blender_type());
 #ifdef HIPBOT_HAVE_NLOPT
-  registry.add(make_blackbox_blender_type());
+    r->add(make_blackbox_blender_type());
 #endif
+    return r;
+  }();
+  return *registry;
 }
 
 }  // namespace hipbot::blending

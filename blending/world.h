@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -16,6 +15,7 @@
 
 #include "blending/blender.h"
 #include "blending/control_loop.h"
+#include "blending/named_registry.h"
 #include "blending/parameters.h"
 
 namespace hipbot::blending {
@@ -79,26 +79,11 @@ class WorldUnit : public World {
   Schema<Config> schema_;
 };
 
-class WorldRegistry {
+class WorldRegistry final : public NamedRegistry<World> {
  public:
   // The process-wide registry, with the built-in worlds (envs/builtin_worlds.cc).
   static WorldRegistry& instance();
-
-  WorldRegistry() = default;
-  WorldRegistry(const WorldRegistry&) = delete;
-  WorldRegistry& operator=(const WorldRegistry&) = delete;
-
-  // Throws std::invalid_argument when the name is taken.
-  void add(std::unique_ptr<World> world);
-  const World* find(std::string_view name) const;  // null when unknown
-  // Throws ConfigError "env: unknown world 'x' (known: ...)".
-  const World& get(std::string_view name) const;
-  std::vector<const World*> entries() const;  // sorted by name
-  std::vector<std::string> names() const;
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<std::unique_ptr<World>> worlds_;
+  WorldRegistry() : NamedRegistry("world", "env") {}
 };
 
 }  // namespace hipbot::blending

@@ -185,6 +185,7 @@ int main(int argc, char** argv) {
     const char* key;
     const char* help;
     bool is_flag = false;
+    const char* also_sets = nullptr;  // "key=value" that the alias sets as well
     std::string value;
   };
   std::vector<Alias> aliases{
@@ -196,7 +197,8 @@ int main(int argc, char** argv) {
       {"--mode", "episode.mode", "sync, async-sim or async-real"},
       {"--replan-every", "episode.replan_every", "steps between plans"},
       {"--real-time-factor", "episode.real_time_factor", "async-real: world speed over real time"},
-      {"--latency-ms", "episode.latency.fixed_ms", "async-sim: a fixed planning latency (sets latency.model fixed)"},
+      {"--latency-ms", "episode.latency.fixed_ms", "async-sim: a fixed planning latency", false,
+       "episode.latency.model=fixed"},
       {"--planner-time-limit-ms", "planner_time_limit_ms", "wall-time budget of each plan"},
       {"--dynamic", "{env}.dynamic", "moving obstacles (worlds that have them)", true},
       {"--obstacles", "{env}.obstacles", "number of obstacles (worlds that have the key)"},
@@ -206,7 +208,8 @@ int main(int argc, char** argv) {
       {"--threads", "{env}.cost.threads", "rollout threads (planar worlds)"},
   };
   for (Alias& alias : aliases) {
-    const std::string help = std::string(alias.help) + " (= --set " + alias.key + ")";
+    const std::string help = std::string(alias.help) + " (= --set " + alias.key +
+                             (alias.also_sets ? std::string(" and ") + alias.also_sets : std::string()) + ")";
     if (alias.is_flag) {
       run->add_flag_callback(alias.flag, [&alias] { alias.value = "true"; }, help);
     } else {
@@ -279,19 +282,16 @@ int main(int argc, char** argv) {
         }
         return key;
       };
-      for (const std::string& set : sets) {
+      auto set_key = [&tree](const std::string& set) {
         const size_t eq = set.find('=');
         if (eq == std::string::npos || eq == 0) throw ConfigError("set: must be key=value (got '" + set + "')");
         hipbot::blending::set_dotted(tree, set.substr(0, eq), hipbot::experiments::parse_yaml_scalar(set.substr(eq + 1)));
-      }
+      };
+      for (const std::string& set : sets) set_key(set);
       for (const Alias& alias : aliases) {  // env and method first: the others may name them
         if (alias.value.empty()) continue;
-        hipbot::blending::set_dotted(tree, resolve_placeholders(alias.key),
-                                     std::string(alias.flag) == "--env" || std::string(alias.flag) == "--method" ||
-                                             std::string(alias.flag) == "--solver" || std::string(alias.flag) == "--mode"
-                                         ? nlohmann::json(alias.value)
-                                         : hipbot::experiments::parse_yaml_scalar(alias.value));
-        if (std::string(alias.flag) == "--latency-ms") hipbot::blending::set_dotted(tree, "episode.latency.model", "fixed");
+        set_key(resolve_placeholders(alias.key) + "=" + alias.value);
+        if (alias.also_sets != nullptr) set_key(alias.also_sets);
       }
       spec = hipbot::experiments::resolve_run_config(tree);
     } catch (const ConfigError& error) {
