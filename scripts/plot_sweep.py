@@ -9,7 +9,7 @@ matplotlib (run with /usr/bin/python3):
                                             (horizon_ablation)
   plot_sweep.py rates   DIR [--out F.png]   mean planning rate per method set-up (log scale)
   plot_sweep.py reach   DIR [--out F.png]   measured box success against box height beside the
-                                            reach model of docs/feasibility_2d.md point 3
+                                            reach model of papers/feasibility_2d.md point 3
                                             (reach_ablation)
   plot_sweep.py bars    DIR [--out F.png]   SUC and SAFE as grouped bars against the grid's last
                                             key, one bar per method set-up, one row of panels
@@ -264,7 +264,7 @@ def reach(sweep, out):
         ax.set_xlabel("box height [px]")
         ax.set_ylabel("% of episodes")
         ax.legend(fontsize=7)
-    fig.suptitle("Measured success beside the reach model (docs/feasibility_2d.md point 3)")
+    fig.suptitle("Measured success beside the reach model (papers/feasibility_2d.md point 3)")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

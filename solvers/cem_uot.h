@@ -15,7 +15,7 @@
 // converged when the refitted spread falls to `spread_tol` (the population has collapsed);
 // iteration_limit after min(max_iter, iterations) rounds; time_limit when time_limit_s is
 // reached between rounds. The message gives the final spread and objective; on small problems
-// its objective is within ~1e-3 relative of the exact solvers' (see tests/solvers/cem_uot_test.cc).
+// its objective is within ~1e-3 relative of the exact solvers' (see tests/solvers/dual_solvers_test.cc).
 
 #include "solvers/solver.h"
 

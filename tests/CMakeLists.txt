@@ -89,3 +89,9 @@ foreach(config quick table1_static table2_dynamic stress_methods stress_hipbot h
 endforeach()
 
 add_subdirectory(fuzz)
+
+# The project stands on its own: no citation of a path outside the repository, none of a missing
+# file (scripts/check_cited_paths.py).
+add_test(NAME cited_paths_exist COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py
+                                         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cited_paths_exist PROPERTIES PASS_REGULAR_EXPRESSION " 0 bad citations")

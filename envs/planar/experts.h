@@ -1,6 +1,6 @@
 #pragma once
 // The experts of the planar worlds (HiPBOT paper section 4.1; parameters from RMPflow and
-// ../docs/feasibility_2d.md): a goal attractor, a damper, two opposing curl experts, and one
+// papers/feasibility_2d.md): a goal attractor, a damper, two opposing curl experts, and one
 // collision-avoidance expert per obstacle, in that order (n = 4 + K), for one agent (m = 1).
 //
 // Experts work in internal length units of `length_unit` px (RMPflow's gains are tuned for
@@ -21,7 +21,7 @@ struct PlanarExpertParams {
   experts::DamperParams damper;
   // Curl gain 30 u/s^2 (damping 2): the curl must reach the box's corner within the horizon.
   // Box world, HiPBOT h = 10, seeds 1-30: gain 20 / 25 / 30 gave 40 / 73 / 100 % success
-  // (`hipbot run --env box --curl-gain G --seed S`), as ../docs/feasibility_2d.md predicts.
+  // (`hipbot run --env box --curl-gain G --seed S`), as papers/feasibility_2d.md predicts.
   experts::CurlParams curl{30.0, 2.0, 1.0};
   experts::CollisionAvoidanceParams collision;
   double resolve_cutoff = 1e-9;  // relative SVD cutoff of the pseudo-inverse

@@ -1,5 +1,5 @@
 #pragma once
-// The HiPBOT planner's view of the future (paper eq. cost_matrix; design.md section 4).
+// The HiPBOT planner's view of the future (paper eq. cost_matrix).
 //
 // cost_matrix: one rollout of h steps per (expert i, agent j) under the world's prediction model
 // (the robot's own double integrator; obstacles at constant velocity), scored by

@@ -1,4 +1,4 @@
-# Why h = 5 fails and h = 10 solves the box (../shared/docs/feasibility_2d.md point 3): a curl's
+# Why h = 5 fails and h = 10 solves the box (papers/feasibility_2d.md point 3): a curl's
 # rollout must reach the box's corner within the horizon. Box height x horizon x curl gain,
 # HiPBOT, 30 seeds per cell.
 name: reach_ablation

@@ -1,6 +1,6 @@
 # The same seeds with HiPBOT over every OT solver that takes the unbalanced problem, beside HiPBI,
 # the NLopt black-box blender and RMPflow. In the planar worlds (one agent) the UOT plan has a
-# closed form (../shared/docs/feasibility_2d.md point 5), so exact solvers should differ in time,
+# closed form (papers/feasibility_2d.md point 5), so exact solvers should differ in time,
 # not behaviour, as long as they resolve the plan's shape: with costs in px the plan's mass is
 # ~1e-20, and `hipbot agree` on recorded problems shows which solvers get the per-agent shape
 # right (BENCHMARKS.md, papers/hipbot/REPRODUCTION.md).

@@ -1,5 +1,5 @@
 # Tables 1 and 2 of Le, Hansel, Peters, Chalvatzaki, "Hierarchical Policy Blending as Optimal
-# Transport", L4DC 2023 (../shared/papers/hipbot_l4dc2023.tex, tables tab:static_toy and
+# Transport", L4DC 2023 (its tables tab:static_toy and
 # tab:dynamic_toy), transcribed as printed. 100 seeds per row. SUC and SAFE in %, D2G in px
 # (mean, std), TS in steps (mean, std).
 #

@@ -1,6 +1,6 @@
 # The same seeds with HiPBOT over every OT solver that takes the unbalanced problem, beside HiPBI
 # and RMPflow. In the planar worlds (one agent) the UOT plan has a closed form, so solvers should
-# differ in time and accuracy, not in behaviour (../shared/docs/feasibility_2d.md point 5).
+# differ in time and accuracy, not in behaviour (papers/feasibility_2d.md point 5).
 name: solver_ablation
 base:
   dynamic: false
