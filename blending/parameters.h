@@ -261,6 +261,7 @@ class Schema final : public SectionSchema {
     for (const Key& k : keys_) {
       if (k.name.rfind(parent, 0) == 0) here.insert(k.name.substr(parent.size(), k.name.find('.', parent.size()) - parent.size()));
     }
+    if (here.empty()) return "unknown key (this section has no keys)";
     return "unknown key (known here: " + join_names({here.begin(), here.end()}, ", ") + ")";
   }
 

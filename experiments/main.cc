@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
     const char* help;
     bool is_flag = false;
     const char* also_sets = nullptr;  // "key=value" that the alias sets as well
-    std::string value;
+    std::string value = {};
   };
   std::vector<Alias> aliases{
       {"--env", "env", "the world"},
@@ -274,10 +274,10 @@ int main(int argc, char** argv) {
           const std::string placeholder = std::string("{") + name + "}";
           const size_t at = key.find(placeholder);
           if (at == std::string::npos) continue;
-          const hipbot::experiments::RunSpec defaults;
+          const hipbot::experiments::RunSpec unset;
           const std::string value = tree.contains(name) && tree.at(name).is_string()
                                         ? tree.at(name).get<std::string>()
-                                        : (std::string(name) == "env" ? defaults.env : defaults.method);
+                                        : (std::string(name) == "env" ? unset.env : unset.method);
           key.replace(at, placeholder.size(), value);
         }
         return key;
@@ -355,7 +355,9 @@ int main(int argc, char** argv) {
     if (*experiment) {
       hipbot::experiments::SweepOptions options;
       options.jobs = jobs;
-      if (std::sscanf(shard.c_str(), "%d/%d", &options.shard_index, &options.shard_count) != 2 ||
+      int consumed = 0;  // the whole text must be i/N: "1/3abc" is refused
+      if (std::sscanf(shard.c_str(), "%d/%d%n", &options.shard_index, &options.shard_count, &consumed) != 2 ||
+          consumed != static_cast<int>(shard.size()) ||
           options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count) {
         std::cerr << "shard: must be i/N with 1 <= i <= N (got '" << shard << "')\n";
         return 2;

@@ -48,6 +48,39 @@ add_test(NAME cli_invalid_input_exits_2
   COMMAND sh -c "echo '{\"C\": [[1]], \"a\": [-1], \"b\": [1], \"solver\": \"exact_lp\"}' | \"$0\" solve -; test $? -eq 2"
           ${HIPBOT_CLI})
 
+# Run options: refusals exit 2 with the field's name and run nothing; both --config forms work.
+foreach(refusal
+    "seed_negative|seed: must be in|run --seed -1"
+    "dynamic_for_mema|mema.dynamic: unknown key|run --env mema --dynamic"
+    "latency_in_sync|episode.latency.fixed_ms: not used in mode sync|run --latency-ms 30"
+    "solver_for_rmpflow|rmpflow.solver: unknown key \\(this section has no keys\\)|run --method rmpflow --solver sinkhorn_unbalanced"
+    "solver_class|hipbot.solver: 'exact_lp' does not solve|run --solver exact_lp"
+    "unknown_solver|hipbot.solver: unknown or unavailable solver 'sinkhorn_fst' \\(available: cem_uot|run --solver sinkhorn_fst"
+    "curl_gain_nan|box.experts.curl.gain: must be a number|run --curl-gain nan"
+    "panda_obstacles_51|panda.obstacles: must be in \\[0, 50\\]|run --env panda --obstacles 51"
+    "old_key|world.dt: moved to box.world.dt|run --set world.dt=0.1"
+    "shard_suffix|shard: must be i/N|experiment ${PROJECT_SOURCE_DIR}/experiments/configs/quick.yaml --out unused --shard 1/3abc")
+  string(REPLACE "|" ";" parts "${refusal}")
+  list(GET parts 0 name)
+  list(GET parts 1 expected)
+  list(GET parts 2 arguments)
+  separate_arguments(arguments UNIX_COMMAND "${arguments}")
+  add_test(NAME cli_refuses_${name}
+           COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2 && echo exit-2" ${HIPBOT_CLI} ${arguments})
+  set_tests_properties(cli_refuses_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}.*exit-2")
+endforeach()
+add_test(NAME cli_config_equals_form
+         COMMAND ${HIPBOT_CLI} run --config=${CMAKE_CURRENT_SOURCE_DIR}/data/panda_unplaceable.yaml)
+set_tests_properties(cli_config_equals_form PROPERTIES PASS_REGULAR_EXPRESSION "run: panda world: no place for obstacle 0")
+add_test(NAME cli_defaults_file_runs COMMAND ${HIPBOT_CLI} run --config ${PROJECT_SOURCE_DIR}/experiments/configs/run_defaults.yaml
+                                             --set box.world.max_steps=3)
+set_tests_properties(cli_defaults_file_runs PROPERTIES PASS_REGULAR_EXPRESSION "box \\(static\\), hipbot")
+add_test(NAME cli_worlds_listing COMMAND ${HIPBOT_CLI} worlds --json)
+set_tests_properties(cli_worlds_listing PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"length_unit\":\"m\",\"name\":\"corridor\"")
+add_test(NAME cli_blenders_listing COMMAND ${HIPBOT_CLI} blenders --json)
+set_tests_properties(cli_blenders_listing PROPERTIES PASS_REGULAR_EXPRESSION "\"name\":\"rmpflow\",\"plans\":false")
+
 # find_package(hipbot) from outside, against an installed copy. Not in the sanitizer build: the
 # consumer would need the sanitizer runtime too, and the plain build covers installation.
 if(NOT HIPBOT_SANITIZE)

@@ -40,5 +40,18 @@ TEST(EpisodeRun, AnUnwritableTrajectoryNamesTheField) {
   }
 }
 
+// A world added as README "Adding a world" says (envs/corridor: its folder, one registration
+// line, one add_subdirectory) is known to the run config, runs an episode and plans in it.
+TEST(EpisodeRun, TheExampleWorldRunsAnEpisodeThroughTheRegistry) {
+  const RunSpec spec = resolve_run_config({{"env", "corridor"}, {"corridor", {{"goal", 0.5}}}, {"seed", 1}});
+  const RunOutcome outcome = run_episode(spec);
+  EXPECT_TRUE(outcome.episode.metrics.success);
+  EXPECT_LE(outcome.episode.metrics.d2g, 0.01);
+  EXPECT_EQ(outcome.row.at("plans"), outcome.episode.metrics.steps);
+  EXPECT_EQ(outcome.row.at("env"), "corridor");
+  // Its section is checked like a built-in world's.
+  EXPECT_THROW(resolve_run_config({{"env", "corridor"}, {"corridor", {{"goal", "far"}}}}), ConfigError);
+}
+
 }  // namespace
 }  // namespace hipbot::experiments

@@ -161,6 +161,17 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
   for (const auto& dir : shards) fs::remove_all(dir);
 }
 
+TEST(Sweep, TheExampleWorldRunsATwoEpisodeSweep) {
+  const Experiment e = load_experiment("base: {env: corridor}\nvariants: [{method: rmpflow}, {method: hipbot}]\n");
+  const fs::path dir = fresh_dir("corridor");
+  EXPECT_EQ(run_sweep(e, dir.string(), quiet(2)), 2);
+  const auto rows = read_results((dir / "results.jsonl").string());
+  ASSERT_EQ(rows.size(), 2u);
+  for (const json& row : rows) EXPECT_EQ(row.at("status"), "ok") << row.dump();
+  EXPECT_NE(report_markdown(rows).find(" m | "), std::string::npos) << "D2G in the world's unit";
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, ReportAgainstHandComputedNumbers) {
   auto row = [](int seed, bool success, bool safe, double d2g, int steps, double hz) {
     return json{{"key", std::to_string(seed)},
