@@ -15,6 +15,7 @@ solvers::CrossEntropyOptions search_options(const CemBlenderOptions& options) {
   search.iterations = options.iterations;
   search.initial_spread = options.initial_spread;
   search.spread_floor = options.spread_floor;
+  search.score_mean = false;  // only the mean is used: its score would be one more rollout
   return search;
 }
 

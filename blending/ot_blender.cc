@@ -15,7 +15,12 @@ OtBlender::OtBlender(OtBlenderOptions options, const BlenderContext& context)
 
 void OtBlender::do_plan(const PlanningProblem& planning, const Eigen::MatrixXd& current,
                         const solvers::SolveClock& clock, PlanResult& result) {
-  Eigen::MatrixXd C = planning.cost_matrix(current);
+  Eigen::MatrixXd C = planning.cost_matrix(current, clock);
+  if (C.size() == 0) {
+    result.outcome = PlanOutcome::kFellBack;
+    result.message = "time_limit: the rollouts ran out of the planning budget";
+    return;
+  }
   switch (options_.normalisation) {
     case CostNormalisation::kNone: break;
     case CostNormalisation::kSubtractMin: C.array() -= C.minCoeff(); break;

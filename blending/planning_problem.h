@@ -1,11 +1,16 @@
 #pragma once
 // What a blender sees of one planning instant, whatever the world: n experts x m agents, the
 // rollout cost matrix C (paper eq. cost_matrix) and the cost of one rollout of a blend. Each
-// world implements it over a snapshot of its state (PlanarPlanningProblem in
-// rollout_evaluator.h, PandaPlanningProblem in panda_rollout.h), so every blender plans in every
-// world.
+// world implements it over a snapshot of its state (envs/<world>/rollout.h), so every blender
+// plans in every world.
+//
+// The plan's wall-time budget reaches the rollouts: cost_matrix checks `clock` between rollouts
+// and gives up, returning an empty matrix, when it has expired; callers of blended_cost (one
+// rollout each) check it between calls. A clock without a limit is never read.
 
 #include <Eigen/Core>
+
+#include "solvers/solver.h"
 
 namespace hipbot::blending {
 
@@ -14,8 +19,9 @@ class PlanningProblem {
   virtual ~PlanningProblem() = default;
   virtual int experts() const = 0;
   virtual int agents() const = 0;
-  // n x m. `current_beta` (n x m) is the blend in force; rollout policies that perturb it use it.
-  virtual Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const = 0;
+  // n x m, or 0 x 0 when `clock` expired before every entry was rolled out. `current_beta`
+  // (n x m) is the blend in force; rollout policies that perturb it use it.
+  virtual Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const = 0;
   // Cost of one rollout of the policy blended with beta (n x m), scored like cost_matrix.
   virtual double blended_cost(const Eigen::MatrixXd& beta) const = 0;
 };

@@ -135,12 +135,13 @@ CrossEntropyOutcome CrossEntropySearch::minimise(const Eigen::MatrixXd& start,
   double spread = options_.initial_spread;
   double mass_spread = options_.initial_mass_spread;
   auto log_of = [&](int k) -> const Eigen::MatrixXd& { return lognormal ? sample_logs[k] : no_log; };
-  for (int iteration = 0; iteration < options_.iterations; ++iteration) {
-    if (clock != nullptr && clock->expired()) {
-      outcome.out_of_time = true;
-      break;
-    }
+  for (int iteration = 0; iteration < options_.iterations && !outcome.out_of_time; ++iteration) {
     for (int k = 0; k < population; ++k) {
+      // Each call may be a rollout: a round cut short is dropped, the last whole one stands.
+      if (clock != nullptr && clock->expired()) {
+        outcome.out_of_time = true;
+        break;
+      }
       sample(location, spread, mass_spread, samples[k], lognormal ? sample_logs[k] : no_log);
       values[k] = rank_value(objective(samples[k]));
       if (values[k] < outcome.best_value) {
@@ -148,6 +149,7 @@ CrossEntropyOutcome CrossEntropySearch::minimise(const Eigen::MatrixXd& start,
         outcome.best = samples[k];
       }
     }
+    if (outcome.out_of_time) break;
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + elites, order.end(),
                       [&](int x, int y) { return values[x] < values[y]; });
@@ -205,10 +207,12 @@ CrossEntropyOutcome CrossEntropySearch::minimise(const Eigen::MatrixXd& start,
     if (converged && converged(spread, outcome.best_value)) break;
   }
   outcome.mean = lognormal ? Eigen::MatrixXd(exp_or_zero(location.array())) : location;
-  outcome.mean_value = rank_value(objective(outcome.mean));
-  if (outcome.mean_value <= outcome.best_value) {
-    outcome.best_value = outcome.mean_value;
-    outcome.best = outcome.mean;
+  if (options_.score_mean) {
+    outcome.mean_value = rank_value(objective(outcome.mean));
+    if (outcome.mean_value <= outcome.best_value) {
+      outcome.best_value = outcome.mean_value;
+      outcome.best = outcome.mean;
+    }
   }
   outcome.spread = spread;
   return outcome;

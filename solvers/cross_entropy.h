@@ -44,19 +44,22 @@ struct CrossEntropyOptions {
   bool sample_column_mass = false;
   double initial_mass_spread = 0.5; // std of log column mass, when sampled
   double mass_spread_floor = 1e-3;
+  // Score the final mean (one more objective call) for mean_value and best; a caller that uses
+  // only the mean (HiPBI: one call is one rollout) turns it off.
+  bool score_mean = true;
 
   // Empty when valid; otherwise "<prefix><field>: reason".
   std::string validate(const std::string& prefix) const;
 };
 
 struct CrossEntropyOutcome {
-  Eigen::MatrixXd mean;    // the refitted mean after the last iteration
-  double mean_value = 0.0; // its objective
+  Eigen::MatrixXd mean;    // the refitted mean after the last completed iteration
+  double mean_value = 0.0; // its objective (with score_mean)
   Eigen::MatrixXd best;    // the best sample seen (or the mean, if it scored lower)
   double best_value = 0.0;
   double spread = 0.0;     // the last refitted spread
-  int iterations = 0;
-  bool out_of_time = false;
+  int iterations = 0;       // completed rounds
+  bool out_of_time = false; // the clock expired (checked before every objective call)
 };
 
 class CrossEntropySearch {

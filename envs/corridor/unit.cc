@@ -40,9 +40,12 @@ class CorridorProblem final : public blending::PlanningProblem {
       : config_(config), state_(state), horizon_(horizon) {}
   int experts() const override { return kCorridorExperts; }
   int agents() const override { return 1; }
-  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&) const override {
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&, const solvers::SolveClock& clock) const override {
     Eigen::MatrixXd C(kCorridorExperts, 1);
-    for (int i = 0; i < kCorridorExperts; ++i) C(i, 0) = blended_cost(Eigen::VectorXd::Unit(kCorridorExperts, i));
+    for (int i = 0; i < kCorridorExperts; ++i) {
+      if (clock.expired()) return {};
+      C(i, 0) = blended_cost(Eigen::VectorXd::Unit(kCorridorExperts, i));
+    }
     return C;
   }
   double blended_cost(const Eigen::MatrixXd& beta) const override {

@@ -29,12 +29,13 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world,
   return cost;
 }
 
-Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world,
-                                                  const Eigen::MatrixXd& current_beta) const {
+Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta,
+                                                  const solvers::SolveClock* clock) const {
   Eigen::MatrixXd C(kMemaExperts, kArms);
   Eigen::MatrixXd beta = current_beta;
   for (int arm = 0; arm < kArms; ++arm) {
     for (int i = 0; i < kMemaExperts; ++i) {
+      if (clock != nullptr && clock->expired()) return {};
       beta.col(arm).setZero();
       beta(i, arm) = 1.0;
       C(i, arm) = rollout(world, beta)[arm];

@@ -32,7 +32,9 @@ class MemaRolloutEvaluator {
   const MemaCostParams& params() const { return params_; }
 
   // kMemaExperts x 2.
-  Eigen::MatrixXd cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta) const;
+  // 0 x 0 when `clock` expired between rollouts.
+  Eigen::MatrixXd cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta,
+                              const solvers::SolveClock* clock = nullptr) const;
   // Both agents' costs summed, for one rollout of the blend beta (kMemaExperts x 2).
   double blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta) const;
 
@@ -49,8 +51,8 @@ class MemaPlanningProblem final : public blending::PlanningProblem {
       : evaluator_(evaluator), world_(world) {}
   int experts() const override { return kMemaExperts; }
   int agents() const override { return kArms; }
-  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const override {
-    return evaluator_.cost_matrix(world_, current_beta);
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const override {
+    return evaluator_.cost_matrix(world_, current_beta, &clock);
   }
   double blended_cost(const Eigen::MatrixXd& beta) const override { return evaluator_.blended_cost(world_, beta); }
 

@@ -29,10 +29,11 @@ double PandaRolloutEvaluator::rollout(const PandaWorld& world, const Eigen::Ref<
   return cost / params_.horizon;
 }
 
-Eigen::MatrixXd PandaRolloutEvaluator::cost_matrix(const PandaWorld& world) const {
+Eigen::MatrixXd PandaRolloutEvaluator::cost_matrix(const PandaWorld& world, const solvers::SolveClock* clock) const {
   Eigen::MatrixXd C(kPandaExperts, 1);
   Eigen::VectorXd alone = Eigen::VectorXd::Zero(kPandaExperts);
   for (int i = 0; i < kPandaExperts; ++i) {
+    if (clock != nullptr && clock->expired()) return {};
     alone.setZero();
     alone[i] = 1.0;
     C(i, 0) = rollout(world, alone);

@@ -31,8 +31,9 @@ class PandaRolloutEvaluator {
   PandaRolloutEvaluator(const PandaExpertBank& bank, PandaCostParams params)
       : bank_(bank), params_(params) {}
 
-  // n x 1 (n = kPandaExperts), for the world's current state.
-  Eigen::MatrixXd cost_matrix(const PandaWorld& world) const;
+  // n x 1 (n = kPandaExperts), for the world's current state; 0 x 0 when `clock` expired
+  // between rollouts.
+  Eigen::MatrixXd cost_matrix(const PandaWorld& world, const solvers::SolveClock* clock = nullptr) const;
   // One rollout of the blend with temperatures beta (n), scored the same way.
   double blended_cost(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
 
@@ -53,8 +54,8 @@ class PandaPlanningProblem final : public blending::PlanningProblem {
       : evaluator_(evaluator), world_(world) {}
   int experts() const override { return kPandaExperts; }
   int agents() const override { return 1; }
-  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&) const override {
-    return evaluator_.cost_matrix(world_);
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&, const solvers::SolveClock& clock) const override {
+    return evaluator_.cost_matrix(world_, &clock);
   }
   double blended_cost(const Eigen::MatrixXd& beta) const override {
     return evaluator_.blended_cost(world_, beta.col(0));

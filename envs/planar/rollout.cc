@@ -1,6 +1,7 @@
 #include "envs/planar/rollout.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -47,11 +48,17 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&&
 }
 
 Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
-                                                    const Eigen::MatrixXd& current_beta) const {
+                                                    const Eigen::MatrixXd& current_beta,
+                                                    const solvers::SolveClock* clock) const {
   const int n = experts(state);
   const double r = world_.robot_radius;
   Eigen::MatrixXd C(n, 1);
+  std::atomic<bool> out_of_time{false};
   auto rollout_of_expert = [&](int i) {
+    if (clock != nullptr && clock->expired()) {
+      out_of_time = true;
+      return;
+    }
     if (params_.policy == RolloutPolicy::kIndividual) {
       C(i, 0) = rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
                                         const std::vector<PlanarObstacle>& obstacles) {
@@ -71,6 +78,7 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
   } else {
     for (int i = 0; i < n; ++i) rollout_of_expert(i);
   }
+  if (out_of_time) return {};
   return C;
 }
 

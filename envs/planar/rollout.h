@@ -55,9 +55,10 @@ class PlanarRolloutEvaluator {
   const RolloutCostParams& params() const { return params_; }
   int experts(const PlanningState& s) const { return bank_.experts(static_cast<int>(s.obstacles.size())); }
 
-  // n x 1 cost matrix (m = 1 agent in the planar worlds). `current_beta` is used by the
-  // kEmphasised policy only.
-  Eigen::MatrixXd cost_matrix(const PlanningState& state, const Eigen::MatrixXd& current_beta) const;
+  // n x 1 cost matrix (m = 1 agent in the planar worlds), or 0 x 0 when `clock` expired between
+  // rollouts. `current_beta` is used by the kEmphasised policy only.
+  Eigen::MatrixXd cost_matrix(const PlanningState& state, const Eigen::MatrixXd& current_beta,
+                              const solvers::SolveClock* clock = nullptr) const;
 
   // Cost of one rollout of the policy blended with beta (n x 1).
   double blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta) const;
@@ -79,8 +80,8 @@ class PlanarPlanningProblem final : public blending::PlanningProblem {
       : evaluator_(evaluator), state_(state) {}
   int experts() const override { return evaluator_.experts(state_); }
   int agents() const override { return 1; }
-  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta) const override {
-    return evaluator_.cost_matrix(state_, current_beta);
+  Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const override {
+    return evaluator_.cost_matrix(state_, current_beta, &clock);
   }
   double blended_cost(const Eigen::MatrixXd& beta) const override {
     return evaluator_.blended_cost(state_, beta);

@@ -197,6 +197,22 @@ TEST(ClosedLoop, EveryBlenderHonoursThePlanningTimeLimit) {
   EXPECT_EQ(m.plans_limited + m.plan_fallbacks, m.plans);
 }
 
+// The plan's clock reaches the rollouts: an expired one stops the cost matrix between rollouts
+// (nothing half-made comes back), a clock without a limit changes nothing.
+TEST(ClosedLoop, TheCostMatrixStopsWhenThePlanningBudgetIsSpent) {
+  BoxSetup s(envs::make_box_world({}, 7), 10);
+  const PlanningState state = snapshot(s.world);
+  const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(s.evaluator.experts(state), 1);
+  const solvers::SolveClock spent(1e-12), unlimited(solvers::kInf);
+  EXPECT_EQ(s.evaluator.cost_matrix(state, ones, &spent).size(), 0);
+  EXPECT_EQ(s.evaluator.cost_matrix(state, ones, &unlimited), s.evaluator.cost_matrix(state, ones));
+  auto blender = make_blender("hipbot", nlohmann::json::object(), {0, 1e-12});
+  const PlanResult plan = blender->plan(PlanarPlanningProblem(s.evaluator, state), ones);
+  EXPECT_EQ(plan.outcome, PlanOutcome::kFellBack);
+  EXPECT_NE(plan.message.find("time_limit"), std::string::npos) << plan.message;
+  EXPECT_EQ(plan.beta, ones);
+}
+
 // A solver whose plan underflowed to zero for an agent: the blend would be undefined (M = 0), so
 // the hipbot blender keeps the temperatures in force and says why.
 class ZeroPlanSolver final : public solvers::Solver {

@@ -91,7 +91,7 @@ TEST(Mema, CostMatrixHasOneColumnPerAgentAndEveryBlenderPlansOnIt) {
   const MemaRolloutEvaluator evaluator(bank, {});
   const MemaPlanningProblem problem(evaluator, world);
   const Eigen::MatrixXd current = Eigen::MatrixXd::Ones(kMemaExperts, 2);
-  const Eigen::MatrixXd C = problem.cost_matrix(current);
+  const Eigen::MatrixXd C = problem.cost_matrix(current, solvers::SolveClock(solvers::kInf));
   ASSERT_EQ(C.rows(), kMemaExperts);
   ASSERT_EQ(C.cols(), 2);
   EXPECT_TRUE(C.allFinite());
