@@ -32,7 +32,7 @@ struct WorldInfo {
 struct EpisodeSetup {
   std::uint64_t seed = 0;  // world and noise seed
   int horizon = 10;        // rollout steps of the planning problem
-  EpisodeOptions episode;
+  EpisodeOptions episode;  // record_trajectory is set exactly when `trajectory` is
   std::ostream* trajectory = nullptr;  // the episode's CSV (header: trajectory_columns) when set
   PlanObserver on_plan;                // called with every plan
 };

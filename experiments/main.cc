@@ -302,6 +302,9 @@ int main(int argc, char** argv) {
     spec.record_costs_jsonl = record_costs_jsonl;
     try {
       const auto outcome = hipbot::experiments::run_episode(spec);
+      if (const std::string warning = hipbot::experiments::fallback_warning(outcome); !warning.empty()) {
+        std::cerr << warning << '\n';
+      }
       if (run_json) {
         std::cout << outcome.row.dump() << '\n';
       } else {

@@ -224,6 +224,7 @@ RunOutcome run_episode(const RunSpec& spec) {
     if (!trajectory) throw std::invalid_argument("trajectory: cannot write '" + spec.trajectory_csv + "'");
     trajectory.precision(10);
     setup.trajectory = &trajectory;
+    setup.episode.record_trajectory = true;
   }
   if (!spec.record_costs_jsonl.empty()) {
     if (!type.info().uses_solver) {
@@ -296,13 +297,18 @@ void print_outcome(const RunSpec& spec, const RunOutcome& outcome, std::ostream&
     out << "  planning: " << m.plans << " plans, " << m.planning_hz << " Hz, latency mean " << m.latency_mean_ms
         << " ms, p95 " << m.latency_p95_ms << " ms; " << m.plans_limited
         << " plans cut short (iteration/time limit), " << m.plan_fallbacks << " fell back to the beta in force\n";
-    if (m.plans > 0 && 2 * m.plan_fallbacks > m.plans) {
-      out << "  warning: more than half of the plans fell back (planner_time_limit_ms too small?)\n";
-    }
   } else {
     out << "  planning: none (" << spec.method << " does not plan)\n";
   }
   out << "  pseudo-inverse: " << m.resolve_clamps << " clamped singular values\n";
+}
+
+std::string fallback_warning(const RunOutcome& outcome) {
+  const blending::EpisodeMetrics& m = outcome.episode.metrics;
+  if (m.plans == 0 || 2 * m.plan_fallbacks <= m.plans) return {};
+  return "warning: " + std::to_string(m.plan_fallbacks) + " of " + std::to_string(m.plans) +
+         " plans fell back to the beta in force (see their messages with --record-costs; is "
+         "planner_time_limit_ms too small?)";
 }
 
 }  // namespace hipbot::experiments

@@ -61,5 +61,7 @@ struct RunOutcome {
 RunOutcome run_episode(const RunSpec& spec);
 
 void print_outcome(const RunSpec& spec, const RunOutcome& outcome, std::ostream& out);
+// "" or a warning for stderr: more than half of the plans fell back to the beta in force.
+std::string fallback_warning(const RunOutcome& outcome);
 
 }  // namespace hipbot::experiments

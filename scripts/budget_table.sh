@@ -17,15 +17,7 @@ for env in maze panda mema; do
       for seed in 0 1 2 3 4; do
         "$hipbot" run --env "$env" --method "$method" --horizon "$horizon" --seed "$seed" \
           --planner-time-limit-ms "$budget" --json
-      done | /usr/bin/python3 -c '
-import json, sys
-rows = [json.loads(line) for line in sys.stdin if line.startswith("{")]
-budget = float(sys.argv[4])
-p95 = max(r["latency_p95_ms"] for r in rows)
-target = 1.2 * budget + 1.0
-print(f"| {sys.argv[1]} | {sys.argv[2]} h {sys.argv[3]} | {budget:g} | {p95:.2f}{\"\" if p95 <= target else \" (over)\"} | "
-      f"{target:.1f} | {sum(r[\"plans\"] for r in rows)} | {sum(r[\"plans_limited\"] for r in rows)} | "
-      f"{sum(r[\"plan_fallbacks\"] for r in rows)} |")' "$env" "$method" "$horizon" "$budget"
+      done | /usr/bin/python3 "$root/scripts/budget_rows.py" "$env" "$method" "$horizon" "$budget"
     done
   done
 done

@@ -75,6 +75,10 @@ set_tests_properties(cli_config_equals_form PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli_defaults_file_runs COMMAND ${HIPBOT_CLI} run --config ${PROJECT_SOURCE_DIR}/experiments/configs/run_defaults.yaml
                                              --set box.world.max_steps=3)
 set_tests_properties(cli_defaults_file_runs PROPERTIES PASS_REGULAR_EXPRESSION "box \\(static\\), hipbot")
+add_test(NAME cli_warns_when_most_plans_fall_back
+         COMMAND ${HIPBOT_CLI} run --planner-time-limit-ms 1e-6 --set box.world.max_steps=5 --json)
+set_tests_properties(cli_warns_when_most_plans_fall_back PROPERTIES
+  PASS_REGULAR_EXPRESSION "warning: 5 of 5 plans fell back")
 add_test(NAME cli_worlds_listing COMMAND ${HIPBOT_CLI} worlds --json)
 set_tests_properties(cli_worlds_listing PROPERTIES
   PASS_REGULAR_EXPRESSION "\"length_unit\":\"m\",\"name\":\"corridor\"")

@@ -35,9 +35,7 @@ class MemaWorldUnit final : public blending::WorldUnit<MemaUnitConfig> {
     MemaCostParams cost = c.cost;
     cost.horizon = setup.horizon;
     const MemaRolloutEvaluator evaluator(bank, cost);
-    blending::EpisodeOptions options = setup.episode;
-    options.record_trajectory = setup.trajectory != nullptr;
-    const MemaEpisodeResult result = run_mema_episode(world, bank, evaluator, blender, options, setup.on_plan);
+    const MemaEpisodeResult result = run_mema_episode(world, bank, evaluator, blender, setup.episode, setup.on_plan);
     if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
     return {result.metrics,
             {{"combination", std::string(blending::to_string(c.cost.combination))},

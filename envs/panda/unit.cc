@@ -46,9 +46,7 @@ class PandaWorldUnit final : public blending::WorldUnit<PandaUnitConfig> {
     PandaCostParams cost = c.cost;
     cost.horizon = setup.horizon;
     const PandaRolloutEvaluator evaluator(bank, cost);
-    blending::EpisodeOptions options = setup.episode;
-    options.record_trajectory = setup.trajectory != nullptr;
-    const PandaEpisodeResult result = run_panda_episode(world, bank, evaluator, blender, options, setup.on_plan);
+    const PandaEpisodeResult result = run_panda_episode(world, bank, evaluator, blender, setup.episode, setup.on_plan);
     if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
     return {result.metrics, {{"dynamic", c.dynamic}, {"obstacles", c.world.obstacles}}};
   }

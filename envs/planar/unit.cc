@@ -101,9 +101,7 @@ blending::EpisodeOutcome run_planar(PlanarWorld world, const PlanarUnitConfig& p
   RolloutCostParams cost = planar.cost;
   cost.horizon = setup.horizon;
   const PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
-  blending::EpisodeOptions options = setup.episode;
-  options.record_trajectory = setup.trajectory != nullptr;
-  const EpisodeResult result = run_episode(std::move(world), bank, evaluator, blender, options, setup.on_plan);
+  const EpisodeResult result = run_episode(std::move(world), bank, evaluator, blender, setup.episode, setup.on_plan);
   if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
   return {result.metrics, {{"dynamic", planar.dynamic}}};
 }
