@@ -12,6 +12,7 @@ namespace {
 
 struct BlackboxCall {
   const PlanningProblem& problem;
+  const solvers::SolveClock& clock;
   Eigen::MatrixXd beta;  // column-major, as z
   int evaluations = 0;
 };
@@ -20,14 +21,14 @@ double blackbox_cost(unsigned, const double* z, double*, void* data) {
   auto& call = *static_cast<BlackboxCall*>(data);
   ++call.evaluations;
   call.beta = Eigen::Map<const Eigen::MatrixXd>(z, call.beta.rows(), call.beta.cols()).array().exp();
-  const double cost = call.problem.blended_cost(call.beta);
+  const double cost = call.problem.blended_cost(call.beta, call.clock);
   return std::isfinite(cost) ? cost : HUGE_VAL;
 }
 
 }  // namespace
 
 void BlackboxBlender::do_plan(const PlanningProblem& problem, const Eigen::MatrixXd& current,
-                              const solvers::SolveClock&, PlanResult& result) {
+                              const solvers::SolveClock& clock, PlanResult& result) {
   const Eigen::Index rows = problem.experts(), cols = problem.agents();
   const auto n = static_cast<unsigned>(rows * cols);
   std::unique_ptr<nlopt_opt_s, void (*)(nlopt_opt)> optimiser(
@@ -37,7 +38,7 @@ void BlackboxBlender::do_plan(const PlanningProblem& problem, const Eigen::Matri
     result.message = "NLopt could not create the optimiser";
     return;
   }
-  BlackboxCall call{problem, Eigen::MatrixXd::Ones(rows, cols)};
+  BlackboxCall call{problem, clock, Eigen::MatrixXd::Ones(rows, cols)};
   nlopt_set_min_objective(optimiser.get(), blackbox_cost, &call);
   nlopt_set_lower_bounds1(optimiser.get(), options_.lower_log_beta);
   nlopt_set_upper_bounds1(optimiser.get(), 0.0);

@@ -39,7 +39,7 @@ void CemBlender::do_plan(const PlanningProblem& problem, const Eigen::MatrixXd&,
     mean_ = ((1.0 - options_.warm_start_mix) * mean_.array().log()).exp().matrix();
   }
   const solvers::CrossEntropyOutcome outcome = search_.minimise(
-      mean_, [&](const Eigen::MatrixXd& beta) { return problem.blended_cost(beta); }, &clock);
+      mean_, [&](const Eigen::MatrixXd& beta) { return problem.blended_cost(beta, clock); }, &clock);
   if (outcome.iterations == 0) {
     result.outcome = PlanOutcome::kFellBack;
     result.message = "time_limit: no CEM round fitted in the planning budget";

@@ -4,9 +4,9 @@
 // world implements it over a snapshot of its state (envs/<world>/rollout.h), so every blender
 // plans in every world.
 //
-// The plan's wall-time budget reaches the rollouts: cost_matrix checks `clock` between rollouts
-// and gives up, returning an empty matrix, when it has expired; callers of blended_cost (one
-// rollout each) check it between calls. A clock without a limit is never read.
+// The plan's wall-time budget reaches the rollouts: every rollout checks `clock` at each step.
+// cost_matrix gives up, returning an empty matrix, when it expired before the last entry;
+// blended_cost returns +inf for a rollout it cut. A clock without a limit is never read.
 
 #include <Eigen/Core>
 
@@ -22,8 +22,9 @@ class PlanningProblem {
   // n x m, or 0 x 0 when `clock` expired before every entry was rolled out. `current_beta`
   // (n x m) is the blend in force; rollout policies that perturb it use it.
   virtual Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const = 0;
-  // Cost of one rollout of the policy blended with beta (n x m), scored like cost_matrix.
-  virtual double blended_cost(const Eigen::MatrixXd& beta) const = 0;
+  // Cost of one rollout of the policy blended with beta (n x m), scored like cost_matrix; +inf
+  // when `clock` expired during it.
+  virtual double blended_cost(const Eigen::MatrixXd& beta, const solvers::SolveClock& clock) const = 0;
 };
 
 }  // namespace hipbot::blending

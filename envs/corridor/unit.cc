@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <ostream>
 
 namespace hipbot::envs {
@@ -43,15 +44,16 @@ class CorridorProblem final : public blending::PlanningProblem {
   Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&, const solvers::SolveClock& clock) const override {
     Eigen::MatrixXd C(kCorridorExperts, 1);
     for (int i = 0; i < kCorridorExperts; ++i) {
-      if (clock.expired()) return {};
-      C(i, 0) = blended_cost(Eigen::VectorXd::Unit(kCorridorExperts, i));
+      C(i, 0) = blended_cost(Eigen::VectorXd::Unit(kCorridorExperts, i), clock);
+      if (std::isinf(C(i, 0))) return {};
     }
     return C;
   }
-  double blended_cost(const Eigen::MatrixXd& beta) const override {
+  double blended_cost(const Eigen::MatrixXd& beta, const solvers::SolveClock& clock) const override {
     CorridorState s = state_;
     double cost = 0.0;
     for (int t = 0; t < horizon_; ++t) {
+      if (clock.expired()) return std::numeric_limits<double>::infinity();
       integrate(config_, s, blended_acceleration(config_, s, beta.col(0)));
       cost += std::abs(s.x - config_.goal);
     }

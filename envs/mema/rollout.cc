@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hipbot::envs {
 
-std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world,
-                                                              const Eigen::MatrixXd& beta) const {
+std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, const Eigen::MatrixXd& beta,
+                                                        const solvers::SolveClock* clock) const {
   DualArmKinematics kinematics = world.kinematics();
   DualArmVector q = world.q(), qd = world.qd();
   MemaScene scene = scene_of(world);
@@ -14,6 +15,10 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world,
   const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
   std::array<double, kArms> cost{0.0, 0.0};
   for (int t = 1; t <= params_.horizon; ++t) {
+    if (clock != nullptr && clock->expired()) {
+      constexpr double kCut = std::numeric_limits<double>::infinity();
+      return {kCut, kCut};
+    }
     integrate_dual_arm(kinematics.model(), dt,
                              bank_.action(beta, kinematics, q, qd, scene, params_.combination), q, qd);
     move_obstacle(scene.obstacle, dt, world.obstacle_centre_z(), world.config().obstacle_travel);
@@ -35,18 +40,19 @@ Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world, const 
   Eigen::MatrixXd beta = current_beta;
   for (int arm = 0; arm < kArms; ++arm) {
     for (int i = 0; i < kMemaExperts; ++i) {
-      if (clock != nullptr && clock->expired()) return {};
       beta.col(arm).setZero();
       beta(i, arm) = 1.0;
-      C(i, arm) = rollout(world, beta)[arm];
+      C(i, arm) = rollout(world, beta, clock)[arm];
+      if (std::isinf(C(i, arm))) return {};  // cut by the clock
     }
     beta.col(arm) = current_beta.col(arm);
   }
   return C;
 }
 
-double MemaRolloutEvaluator::blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta) const {
-  const std::array<double, kArms> cost = rollout(world, beta);
+double MemaRolloutEvaluator::blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta,
+                                          const solvers::SolveClock* clock) const {
+  const std::array<double, kArms> cost = rollout(world, beta, clock);
   return cost[0] + cost[1];
 }
 

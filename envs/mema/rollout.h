@@ -35,11 +35,15 @@ class MemaRolloutEvaluator {
   // 0 x 0 when `clock` expired between rollouts.
   Eigen::MatrixXd cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta,
                               const solvers::SolveClock* clock = nullptr) const;
-  // Both agents' costs summed, for one rollout of the blend beta (kMemaExperts x 2).
-  double blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta) const;
+  // Both agents' costs summed, for one rollout of the blend beta (kMemaExperts x 2); +inf when
+  // `clock` expired during it.
+  double blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta,
+                      const solvers::SolveClock* clock = nullptr) const;
 
  private:
-  std::array<double, kArms> rollout(const MemaWorld& world, const Eigen::MatrixXd& beta) const;
+  // Both +inf when `clock` (may be null) expired during the rollout.
+  std::array<double, kArms> rollout(const MemaWorld& world, const Eigen::MatrixXd& beta,
+                                    const solvers::SolveClock* clock) const;
 
   const MemaExpertBank& bank_;
   MemaCostParams params_;
@@ -54,7 +58,9 @@ class MemaPlanningProblem final : public blending::PlanningProblem {
   Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const override {
     return evaluator_.cost_matrix(world_, current_beta, &clock);
   }
-  double blended_cost(const Eigen::MatrixXd& beta) const override { return evaluator_.blended_cost(world_, beta); }
+  double blended_cost(const Eigen::MatrixXd& beta, const solvers::SolveClock& clock) const override {
+    return evaluator_.blended_cost(world_, beta, &clock);
+  }
 
  private:
   const MemaRolloutEvaluator& evaluator_;

@@ -34,14 +34,17 @@ class PandaRolloutEvaluator {
   // n x 1 (n = kPandaExperts), for the world's current state; 0 x 0 when `clock` expired
   // between rollouts.
   Eigen::MatrixXd cost_matrix(const PandaWorld& world, const solvers::SolveClock* clock = nullptr) const;
-  // One rollout of the blend with temperatures beta (n), scored the same way.
-  double blended_cost(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
+  // One rollout of the blend with temperatures beta (n), scored the same way; +inf when `clock`
+  // expired during it.
+  double blended_cost(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta,
+                      const solvers::SolveClock* clock = nullptr) const;
 
   // Smallest clearance of the robot in `kinematics`' last evaluated state (m; negative inside).
   static double clearance(const PandaKinematics& kinematics, const PandaScene& scene);
 
  private:
-  double rollout(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta) const;
+  double rollout(const PandaWorld& world, const Eigen::Ref<const Eigen::VectorXd>& beta,
+                 const solvers::SolveClock* clock) const;
 
   const PandaExpertBank& bank_;
   PandaCostParams params_;
@@ -57,8 +60,8 @@ class PandaPlanningProblem final : public blending::PlanningProblem {
   Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd&, const solvers::SolveClock& clock) const override {
     return evaluator_.cost_matrix(world_, &clock);
   }
-  double blended_cost(const Eigen::MatrixXd& beta) const override {
-    return evaluator_.blended_cost(world_, beta.col(0));
+  double blended_cost(const Eigen::MatrixXd& beta, const solvers::SolveClock& clock) const override {
+    return evaluator_.blended_cost(world_, beta.col(0), &clock);
   }
 
  private:

@@ -1,7 +1,6 @@
 #include "envs/planar/rollout.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -22,7 +21,8 @@ PlanarRolloutEvaluator::PlanarRolloutEvaluator(const PlanarExpertBank& bank,
 }
 
 template <typename Policy>
-double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&& policy) const {
+double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const solvers::SolveClock* clock,
+                                            Policy&& policy) const {
   Vec2 q = state.q, qdot = state.qdot;
   std::vector<PlanarObstacle> predicted = state.obstacles;  // moved in place each step
   const double dt = world_.dt;
@@ -30,6 +30,7 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, Policy&&
   const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
   double cost = 0.0;
   for (int t = 1; t <= params_.horizon; ++t) {
+    if (clock != nullptr && clock->expired()) return std::numeric_limits<double>::infinity();
     const Vec2 a = policy(q, qdot, predicted);
     qdot += a * dt;
     q += qdot * dt;
@@ -53,21 +54,16 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
   const int n = experts(state);
   const double r = world_.robot_radius;
   Eigen::MatrixXd C(n, 1);
-  std::atomic<bool> out_of_time{false};
   auto rollout_of_expert = [&](int i) {
-    if (clock != nullptr && clock->expired()) {
-      out_of_time = true;
-      return;
-    }
     if (params_.policy == RolloutPolicy::kIndividual) {
-      C(i, 0) = rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+      C(i, 0) = rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
                                         const std::vector<PlanarObstacle>& obstacles) {
         return bank_.expert_action(i, q, qdot, state.goal, obstacles, r);
       });
     } else {
       Eigen::VectorXd beta = current_beta.col(0);
       beta[i] *= params_.emphasis;
-      C(i, 0) = rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+      C(i, 0) = rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
                                         const std::vector<PlanarObstacle>& obstacles) {
         return bank_.action(beta, q, qdot, state.goal, obstacles, r);
       });
@@ -78,14 +74,14 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
   } else {
     for (int i = 0; i < n; ++i) rollout_of_expert(i);
   }
-  if (out_of_time) return {};
+  if (C.array().isInf().any()) return {};  // a rollout was cut by the clock
   return C;
 }
 
-double PlanarRolloutEvaluator::blended_cost(const PlanningState& state,
-                                            const Eigen::MatrixXd& beta) const {
+double PlanarRolloutEvaluator::blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta,
+                                            const solvers::SolveClock* clock) const {
   const auto column = beta.col(0);  // a view: no copy
-  return rollout_cost(state, [&](const Vec2& q, const Vec2& qdot,
+  return rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
                                  const std::vector<PlanarObstacle>& obstacles) {
     return bank_.action(column, q, qdot, state.goal, obstacles, world_.robot_radius);
   });

@@ -60,12 +60,15 @@ class PlanarRolloutEvaluator {
   Eigen::MatrixXd cost_matrix(const PlanningState& state, const Eigen::MatrixXd& current_beta,
                               const solvers::SolveClock* clock = nullptr) const;
 
-  // Cost of one rollout of the policy blended with beta (n x 1).
-  double blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta) const;
+  // Cost of one rollout of the policy blended with beta (n x 1); +inf when `clock` expired
+  // during it.
+  double blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta,
+                      const solvers::SolveClock* clock = nullptr) const;
 
  private:
+  // +inf when `clock` (may be null) expired during the rollout.
   template <typename Policy>
-  double rollout_cost(const PlanningState& state, Policy&& policy) const;
+  double rollout_cost(const PlanningState& state, const solvers::SolveClock* clock, Policy&& policy) const;
 
   const PlanarExpertBank& bank_;
   PlanarWorldConfig world_;
@@ -83,8 +86,8 @@ class PlanarPlanningProblem final : public blending::PlanningProblem {
   Eigen::MatrixXd cost_matrix(const Eigen::MatrixXd& current_beta, const solvers::SolveClock& clock) const override {
     return evaluator_.cost_matrix(state_, current_beta, &clock);
   }
-  double blended_cost(const Eigen::MatrixXd& beta) const override {
-    return evaluator_.blended_cost(state_, beta);
+  double blended_cost(const Eigen::MatrixXd& beta, const solvers::SolveClock& clock) const override {
+    return evaluator_.blended_cost(state_, beta, &clock);
   }
 
  private:
