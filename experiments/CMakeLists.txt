@@ -4,6 +4,7 @@ hipbot_module(experiments
     solve_json.cc
     solver_comparison.cc
     agreement.cc
+    build_info.cc
     config_tree.cc
     run_spec.cc
     sweep.cc
@@ -12,14 +13,16 @@ hipbot_module(experiments
 )
 # nlohmann's JSON is part of the sweep API (experiments/sweep.h).
 target_link_libraries(hipbot_experiments PUBLIC nlohmann_json::nlohmann_json)
-# Results carry the commit they were made with (as of the last configure).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE HIPBOT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HIPBOT_GIT_COMMIT)
-  set(HIPBOT_GIT_COMMIT unknown)
-endif()
-set_source_files_properties(sweep.cc PROPERTIES COMPILE_DEFINITIONS
-  "HIPBOT_GIT_COMMIT=\"${HIPBOT_GIT_COMMIT}\";HIPBOT_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+# The binary's version and commit, rewritten at every build when they changed (build_info.h):
+# `hipbot --version` and the results' meta.json name what the binary was built from.
+set(HIPBOT_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/hipbot_version.h)
+add_custom_target(hipbot_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${HIPBOT_VERSION_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/HipbotVersion.cmake
+  BYPRODUCTS ${HIPBOT_VERSION_HEADER}
+  COMMENT "hipbot version and commit")
+add_dependencies(hipbot_experiments hipbot_version_header)
+target_include_directories(hipbot_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(hipbot main.cc)
 target_link_libraries(hipbot PRIVATE hipbot::experiments nlohmann_json::nlohmann_json CLI11::CLI11)

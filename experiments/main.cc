@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/agreement.h"
+#include "experiments/build_info.h"
 #include "experiments/config_tree.h"
 #include "experiments/run_spec.h"
 #include "experiments/sweep.h"
@@ -155,6 +156,8 @@ int list_blenders(bool as_json) {
 int main(int argc, char** argv) {
   CLI::App app{"hipbot: hierarchical policy blending as optimal transport"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "hipbot " + hipbot::experiments::build_version() + " (commit " +
+                                        hipbot::experiments::build_commit() + ")");
 
   std::string solve_file = "-";
   auto* solve = app.add_subcommand("solve", "Solve one OT problem given as JSON (README.md)");

@@ -22,15 +22,9 @@
 #include <sstream>
 #include <thread>
 
+#include "experiments/build_info.h"
 #include "experiments/config_tree.h"
 #include "solvers/solver_registry.h"
-
-#ifndef HIPBOT_GIT_COMMIT
-#define HIPBOT_GIT_COMMIT "unknown"
-#endif
-#ifndef HIPBOT_SOURCE_DIR
-#define HIPBOT_SOURCE_DIR "."
-#endif
 
 namespace hipbot::experiments {
 namespace {
@@ -61,21 +55,6 @@ void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
   if (!out) throw ConfigError("out: cannot write '" + path.string() + "'");
-}
-
-// The source tree's commit now (with "-dirty" for uncommitted changes), else the one of the last
-// configure step.
-std::string git_commit() {
-  const std::string command = std::string("git -C '") + HIPBOT_SOURCE_DIR +
-                              "' describe --always --dirty --abbrev=12 2>/dev/null";
-  std::string commit;
-  if (FILE* pipe = ::popen(command.c_str(), "r")) {
-    char buffer[128];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) commit += buffer;
-    ::pclose(pipe);
-  }
-  while (!commit.empty() && std::isspace(static_cast<unsigned char>(commit.back()))) commit.pop_back();
-  return commit.empty() ? std::string(HIPBOT_GIT_COMMIT) : commit;
 }
 
 std::string machine_description() {
@@ -297,7 +276,8 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
     write_text(config_path, experiment.config_text);
   }
   write_text(dir / "meta.json",
-             json{{"git_commit", git_commit()},
+             json{{"git_commit", build_commit()},
+                  {"hipbot_version", build_version()},
                   {"machine", json::parse(machine_description())},
                   {"experiment", experiment.name},
                   {"episodes", experiment.episodes.size()}}

@@ -79,6 +79,14 @@ add_test(NAME cli_warns_when_most_plans_fall_back
          COMMAND ${HIPBOT_CLI} run --planner-time-limit-ms 1e-6 --set box.world.max_steps=5 --json)
 set_tests_properties(cli_warns_when_most_plans_fall_back PROPERTIES
   PASS_REGULAR_EXPRESSION "warning: 5 of 5 plans fell back")
+# --version names the commit the binary was built from, refreshed at every build.
+add_test(NAME cli_version_names_the_built_commit
+  COMMAND sh -c "test \"$($0 --version)\" = \"hipbot ${PROJECT_VERSION} (commit $(git -C $1 describe --always --dirty --abbrev=12))\" && echo same"
+          ${HIPBOT_CLI} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_version_names_the_built_commit PROPERTIES PASS_REGULAR_EXPRESSION "^same")
+add_test(NAME version_stamp_follows_commits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/version/version_stamp_test.sh ${PROJECT_SOURCE_DIR}/cmake/HipbotVersion.cmake)
+set_tests_properties(version_stamp_follows_commits PROPERTIES PASS_REGULAR_EXPRESSION "follows commits: ok")
 add_test(NAME cli_worlds_listing COMMAND ${HIPBOT_CLI} worlds --json)
 set_tests_properties(cli_worlds_listing PROPERTIES
   PASS_REGULAR_EXPRESSION "\"length_unit\":\"m\",\"name\":\"corridor\"")
