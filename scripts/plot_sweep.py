@@ -5,7 +5,7 @@ matplotlib (run with /usr/bin/python3):
   plot_sweep.py stress  DIR [--out F.png]   success, safety and collision-free success against the
                                             grid's obstacle levels, one line per method set-up
                                             (stress_methods, stress_hipbot)
-  plot_sweep.py horizon DIR [--out F.png]   success and safety against cost.horizon, per world
+  plot_sweep.py horizon DIR [--out F.png]   success and safety against the rollout horizon, per world
                                             (horizon_ablation)
   plot_sweep.py rates   DIR [--out F.png]   mean planning rate per method set-up (log scale)
   plot_sweep.py reach   DIR [--out F.png]   measured box success against box height beside the
@@ -92,7 +92,8 @@ class Sweep:
         label = method + (f" h={horizon}" if horizon is not None else "")
         if method == "hipbot" and solver not in (None, "sinkhorn_unbalanced"):
             label += f" [{solver}]"
-        extra = {k: v for k, v in params.items() if k not in ("method", "cost", "solver")}
+        # The horizon and solver are in the label already (old layout: cost, solver; new: rollout, hipbot).
+        extra = {k: v for k, v in params.items() if k not in ("method", "cost", "solver", "rollout", "hipbot")}
         if extra:
             label += " " + json.dumps(extra, sort_keys=True)
         return label
@@ -198,7 +199,7 @@ def bars(sweep, out):
 def horizon(sweep, out):
     groups = defaultdict(lambda: defaultdict(list))
     for row in sweep.rows:
-        groups[f"{row['metrics']['env']}"][sweep.value(row, "cost.horizon")].append(row)
+        groups[f"{row['metrics']['env']}"][row["metrics"]["horizon"]].append(row)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for ax, (metric, name) in zip(axes, [("success", "success"), ("safe", "safe")]):
         plot_lines(ax, groups, metric, f"HiPBOT {name} against the horizon")
@@ -228,6 +229,12 @@ def rates(sweep, out):
     fig.savefig(out, dpi=110)
 
 
+def box_value(sweep, row, key):
+    """A box-world key: box.<key> since worlds have their own sections, <key> in older folders."""
+    found = sweep.value(row, "box." + key)
+    return found if found is not None else sweep.value(row, key)
+
+
 def reach_px(horizon_steps, gain, damping, dt, unit):
     """Reach from rest of a curl expert after h steps: v (t - (1 - e^{-d t}) / d), v = k / d."""
     t = horizon_steps * dt
@@ -245,12 +252,12 @@ def reach_model_success(height, reach, radius, jitter):
 def reach(sweep, out):
     facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     for row in sweep.rows:
-        gain = sweep.value(row, "experts.curl.gain")
-        facets[gain][sweep.value(row, "cost.horizon")][sweep.value(row, "box.height")].append(row)
-    dt = sweep.value(sweep.rows[0], "world.dt")
-    unit = sweep.value(sweep.rows[0], "experts.length_unit")
-    damping = sweep.value(sweep.rows[0], "experts.curl.damping")
-    radius = sweep.value(sweep.rows[0], "world.robot_radius")
+        gain = box_value(sweep, row, "experts.curl.gain")
+        facets[gain][row["metrics"]["horizon"]][sweep.value(row, "box.height")].append(row)
+    dt = box_value(sweep, sweep.rows[0], "world.dt")
+    unit = box_value(sweep, sweep.rows[0], "experts.length_unit")
+    damping = box_value(sweep, sweep.rows[0], "experts.curl.damping")
+    radius = box_value(sweep, sweep.rows[0], "world.robot_radius")
     jitter = sweep.value(sweep.rows[0], "box.lateral_jitter")
     fig, axes = plt.subplots(1, len(facets), figsize=(6 * len(facets), 4.2), squeeze=False)
     for ax, (gain, groups) in zip(axes[0], sorted(facets.items())):

@@ -30,13 +30,14 @@ def load_rows(folder):
 
 def ours(rows, env, method, horizon, asynchronous):
     picked = []
+    # The metrics row names the cell in every config layout (the params' keys moved in issue 12).
     for r in rows:
-        p = r["params"]
-        if r.get("status") != "ok" or r["metrics"]["env"] != env or p.get("method") != method:
+        m = r.get("metrics", {})
+        if r.get("status") != "ok" or m["env"] != env or m["method"] != method:
             continue
-        if horizon is not None and p.get("cost", {}).get("horizon") != horizon:
+        if horizon is not None and m.get("horizon") != horizon:
             continue
-        if (p.get("episode", {}).get("mode") == "async-sim") != asynchronous:
+        if (m.get("mode") == "async-sim") != asynchronous:
             continue
         picked.append(r["metrics"])
     if not picked:
