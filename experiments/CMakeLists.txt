@@ -24,6 +24,9 @@ add_custom_target(hipbot_version_header
 add_dependencies(hipbot_experiments hipbot_version_header)
 target_include_directories(hipbot_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-add_executable(hipbot main.cc)
+add_executable(hipbot main.cc
+  cli/solve_command.cc cli/solvers_command.cc cli/compare_command.cc cli/run_command.cc
+  cli/worlds_command.cc cli/blenders_command.cc cli/config_command.cc cli/experiment_command.cc
+  cli/agree_command.cc cli/report_command.cc cli/merge_command.cc cli/schema_listing.cc)
 target_link_libraries(hipbot PRIVATE hipbot::experiments nlohmann_json::nlohmann_json CLI11::CLI11)
 hipbot_target_defaults(hipbot)
