@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "solvers/number_text.h"
 
@@ -16,6 +17,27 @@ std::string SolverOptions::validate() const {
     return "options.time_limit_s: must be > 0 or inf (got " + number_text(time_limit_s) + ")";
   }
   return {};
+}
+
+std::vector<OptionSpec> common_option_specs() {
+  const SolverOptions defaults;
+  return {{"max_iter", std::to_string(defaults.max_iter),
+           "iterations of the backend's main loop (Sinkhorn sweeps, Ipopt iterations, CEM rounds)"},
+          {"tol", number_text(defaults.tol),
+           "stopping tolerance: optimality residual (unbalanced), marginal residual (balanced "
+           "entropic); ignored by the exact LP; ipopt_uot passes it to Ipopt's tol"},
+          {"time_limit_s", std::isinf(defaults.time_limit_s) ? "inf" : number_text(defaults.time_limit_s),
+           "wall-time budget of the solve in s (inf = none)"},
+          {"trace", defaults.trace ? "true" : "false", "record one trace row per stopping test"}};
+}
+
+OptionValue typed_default(const OptionSpec& spec) {
+  const std::string& text = spec.default_value;
+  if (text == "true" || text == "false") return text == "true";
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(x)) return x;
+  return text;
 }
 
 BackendOptionReader::BackendOptionReader(const SolverOptions& options,

@@ -33,12 +33,20 @@ struct SolverOptions {
   std::string validate() const;
 };
 
-// Describes one backend option for `hipbot solvers` and error messages.
+// Describes one option for `hipbot solvers` and error messages. The default is written as text
+// ("64", "1e-16", "true", "lognormal", "inf").
 struct OptionSpec {
   std::string name;
   std::string default_value;
   std::string meaning;
 };
+
+// The options of SolverOptions, which every solver reads; the defaults are the struct's own.
+std::vector<OptionSpec> common_option_specs();
+
+// The default as the value a caller passes: true/false a flag, a number a number (an integer
+// stays integral), anything else text (a choice, "inf").
+OptionValue typed_default(const OptionSpec& spec);
 
 // Reads SolverOptions::backend into typed settings. Collects the first error, naming the field;
 // finish() also refuses keys nobody asked for. Keys and the solver name must outlive the reader.

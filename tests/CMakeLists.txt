@@ -35,8 +35,9 @@ target_link_libraries(experiments_test PRIVATE hipbot::experiments nlohmann_json
 # The command-line tool itself: exit codes and output of the README's examples.
 set(HIPBOT_CLI $<TARGET_FILE:hipbot>)
 add_test(NAME cli_solvers_listing COMMAND ${HIPBOT_CLI} solvers --json)
+# The common options with typed defaults (an integer, a number, the text inf), then the solvers.
 set_tests_properties(cli_solvers_listing PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"name\":\"sinkhorn_unbalanced\"")
+  PASS_REGULAR_EXPRESSION "^{\"common_options\":\\[{\"default\":10000,[^]]*{\"default\":1e-09,[^]]*{\"default\":\"inf\",[^]]*{\"default\":false,[^]]*\\],\"solvers\":\\[.*\"name\":\"sinkhorn_unbalanced\"")
 # A world that cannot be set up is a message and exit code 1, not a crash.
 add_test(NAME cli_run_unplaceable_panda_scene
          COMMAND ${HIPBOT_CLI} run --config ${CMAKE_CURRENT_SOURCE_DIR}/data/panda_unplaceable.yaml)

@@ -1,18 +1,49 @@
 // `hipbot solvers`.
 #include "experiments/cli/commands.h"
 
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
+#include <vector>
 
+#include "solvers/solver_options.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::cli {
 namespace {
 
 using hipbot::solvers::SolverRegistry;
+
+// Integral numbers print as integers ("64", not "64.0").
+nlohmann::json typed_json(const solvers::OptionValue& value) {
+  if (const double* x = std::get_if<double>(&value)) {
+    if (std::floor(*x) == *x && std::fabs(*x) < 9.0e15) return static_cast<long long>(*x);
+    return *x;
+  }
+  if (const bool* flag = std::get_if<bool>(&value)) return *flag;
+  return std::get<std::string>(value);
+}
+
+nlohmann::json option_listing(const std::vector<solvers::OptionSpec>& specs) {
+  nlohmann::json options = nlohmann::json::array();
+  for (const auto& spec : specs) {
+    options.push_back({{"name", spec.name}, {"default", typed_json(solvers::typed_default(spec))},
+                       {"meaning", spec.meaning}});
+  }
+  return options;
+}
+
+void print_options(const nlohmann::json& options, const char* label) {
+  for (const auto& o : options) {
+    std::cout << "  " << label << ' ' << o["name"].get<std::string>() << " (default "
+              << (o["default"].is_string() ? o["default"].get<std::string>() : o["default"].dump())
+              << "): " << o["meaning"].get<std::string>() << '\n';
+  }
+}
 
 int list_solvers(bool as_json) {
   nlohmann::json listing = nlohmann::json::array();
@@ -31,19 +62,17 @@ int list_solvers(bool as_json) {
       item["warm_start"] = caps.uses_warm_start;
       item["approximate"] = caps.approximate;
       item["may_stall_within"] = caps.may_stall_within;
-      nlohmann::json options = nlohmann::json::array();
-      for (const auto& spec : caps.options) {
-        options.push_back({{"name", spec.name}, {"default", spec.default_value},
-                           {"meaning", spec.meaning}});
-      }
-      item["options"] = options;
+      item["options"] = option_listing(caps.options);
     }
     listing.push_back(item);
   }
+  const nlohmann::json common = option_listing(solvers::common_option_specs());
   if (as_json) {
-    std::cout << listing.dump() << '\n';
+    std::cout << nlohmann::json{{"common_options", common}, {"solvers", listing}}.dump() << '\n';
     return 0;
   }
+  std::cout << "options every solver reads (\"options\" of `hipbot solve`):\n";
+  print_options(common, "option");
   for (const auto& item : listing) {
     std::cout << item["name"].get<std::string>() << ": ";
     if (!item["available"].get<bool>()) {
@@ -69,11 +98,7 @@ int list_solvers(bool as_json) {
                             "x tol (line searches out of precision)"
                       : std::string())
               << '\n';
-    for (const auto& o : item["options"]) {
-      std::cout << "  option " << o["name"].get<std::string>() << " (default "
-                << o["default"].get<std::string>() << "): " << o["meaning"].get<std::string>()
-                << '\n';
-    }
+    print_options(item["options"], "option");
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <new>
+#include <variant>
 
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
@@ -16,6 +17,40 @@ TEST(Registry, ListsTheBuiltInBackends) {
                            "nlopt_dual", "ceres_dual", "newton_cholmod", "cem_uot"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
   }
+}
+
+// `hipbot solvers` lists each backend's options with a default written beside the reader that
+// applies it; passing every listed default explicitly must change nothing, or the listing lies.
+TEST(Registry, ListedDefaultsAreTheDefaultsTheBackendsApply) {
+  for (const auto& entry : SolverRegistry::instance().entries()) {
+    if (entry.solver == nullptr) continue;
+    SCOPED_TRACE(entry.name);
+    const Capabilities& caps = entry.solver->capabilities();
+    const ProblemClass problem_class = caps.problem_classes.front();
+    const OtProblem p =
+        problem_class == ProblemClass::kUnbalancedEntropic ? random_uniform_problem(4, 3, 0.1, 1.0, 7)
+        : problem_class == ProblemClass::kBalancedEntropic ? random_uniform_problem(4, 3, 0.1, kInf, 7)
+                                                           : random_uniform_problem(4, 3, 0.0, kInf, 7);
+    SolverOptions explicit_defaults;
+    for (const OptionSpec& spec : caps.options) explicit_defaults.backend[spec.name] = typed_default(spec);
+    const OtResult implicit = entry.solver->solve(p, SolverOptions{});
+    const OtResult given = entry.solver->solve(p, explicit_defaults);
+    EXPECT_EQ(given.status, implicit.status) << given.message;
+    EXPECT_NE(given.status, Status::kInvalidInput) << given.message;
+    EXPECT_EQ(given.iterations, implicit.iterations);
+    // To the last bit or so: ipopt_uot's repeated solves of one problem with the same options
+    // differ by 1.4e-17 on this problem in about half the calls (measured), the others are bit
+    // for bit.
+    ASSERT_EQ(given.plan.size(), implicit.plan.size());
+    EXPECT_LE((given.plan - implicit.plan).cwiseAbs().maxCoeff(), 1e-15 * implicit.plan.cwiseAbs().maxCoeff());
+  }
+  const SolverOptions defaults;
+  const auto common = common_option_specs();
+  ASSERT_EQ(common.size(), 4u);
+  EXPECT_EQ(std::get<double>(typed_default(common[0])), defaults.max_iter);
+  EXPECT_EQ(std::get<double>(typed_default(common[1])), defaults.tol);
+  EXPECT_EQ(std::get<std::string>(typed_default(common[2])), "inf");
+  EXPECT_EQ(std::get<bool>(typed_default(common[3])), defaults.trace);
 }
 
 // A deliberately plain solver: the closed form of n x 1 problems.
