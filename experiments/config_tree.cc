@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace hipbot::experiments {
 namespace {
@@ -92,6 +94,56 @@ json read_yaml_config_file(const std::string& path, const std::string& what) {
   std::stringstream text;
   text << in.rdbuf();
   return parse_yaml_config(text.str(), what + " '" + path + "'");
+}
+
+json parse_json_document(std::string_view text, const std::string& what) {
+  // One frame per open object or array: the path that names it, the keys an object has seen,
+  // the index of an array's next element.
+  struct Frame {
+    std::string path;
+    bool is_object;
+    std::set<std::string> keys;
+    std::string last_key;
+    size_t next_index = 0;
+  };
+  std::vector<Frame> open;
+  auto child_path = [&open]() -> std::string {
+    if (open.empty()) return {};
+    const Frame& parent = open.back();
+    if (parent.is_object) return parent.path.empty() ? parent.last_key : parent.path + "." + parent.last_key;
+    return parent.path + "[" + std::to_string(parent.next_index) + "]";
+  };
+  auto element_done = [&open] {
+    if (!open.empty() && !open.back().is_object) ++open.back().next_index;
+  };
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        open.push_back(Frame{child_path(), event == json::parse_event_t::object_start, {}, {}});
+        break;
+      case json::parse_event_t::key: {
+        Frame& object = open.back();
+        object.last_key = parsed.get<std::string>();
+        if (!object.keys.insert(object.last_key).second) throw ConfigError(child_path() + ": duplicate key");
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        open.pop_back();
+        element_done();
+        break;
+      case json::parse_event_t::value:
+        element_done();
+        break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text.begin(), text.end(), check);
+  } catch (const json::exception& error) {  // syntax errors, and numbers beyond double range
+    throw ConfigError(what + ": malformed JSON: " + error.what());
+  }
 }
 
 json parse_yaml_scalar(const std::string& text) {

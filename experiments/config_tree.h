@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "blending/parameters.h"
 
@@ -17,5 +18,10 @@ nlohmann::json parse_yaml_config(const std::string& text, const std::string& wha
 nlohmann::json read_yaml_config_file(const std::string& path, const std::string& what);
 // One scalar as the reader types it ("10" -> 10, "true" -> true, "abc" -> "abc").
 nlohmann::json parse_yaml_scalar(const std::string& text);
+
+// A JSON document (the `hipbot solve` problem), refusing what nlohmann::json would accept
+// silently: a key given twice in one object (the parser keeps the last). Throws ConfigError
+// "<path>: duplicate key" (path as "options.tol", "rows[2].x") or "<what>: malformed JSON: ...".
+nlohmann::json parse_json_document(std::string_view text, const std::string& what);
 
 }  // namespace hipbot::experiments

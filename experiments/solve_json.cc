@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "experiments/config_tree.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::experiments {
@@ -132,9 +133,9 @@ void write_vector(std::ostream& out, const Eigen::VectorXd& v) {
 SolveRequest parse_solve_request(std::string_view json_text) {
   json document;
   try {
-    document = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::exception& error) {  // syntax errors, and numbers beyond double range
-    fail("json", std::string("malformed input: ") + error.what());
+    document = parse_json_document(json_text, "json");
+  } catch (const blending::ConfigError& error) {
+    throw InputError(error.what());
   }
   if (!document.is_object()) fail("json", "the problem must be a JSON object");
   static const std::set<std::string> known{"C", "a", "b", "reg", "reg_m", "solver", "options",

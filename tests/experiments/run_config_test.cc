@@ -80,5 +80,23 @@ TEST(RunConfig, RefusalsNameTheKey) {
   }
 }
 
+TEST(ConfigTree, JsonDocumentsRefuseDuplicateKeysNamingThePath) {
+  auto said = [](const std::string& text) -> std::string {
+    try {
+      parse_json_document(text, "doc");
+    } catch (const ConfigError& error) {
+      return error.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(said(R"({"a": 1, "a": 1})"), "a: duplicate key");
+  EXPECT_EQ(said(R"({"o": {"x": 1, "y": 2, "x": 3}})"), "o.x: duplicate key");
+  EXPECT_EQ(said(R"({"rows": [{"x": 1}, [0, 1], {"x": 1, "x": 2}]})"), "rows[2].x: duplicate key");
+  EXPECT_EQ(said(R"({"a": {"x": 1}, "b": {"x": 1}, "c": [{"x": 1}, {"x": 1}]})"), "accepted");
+  EXPECT_EQ(said(R"({"a": 1,})").rfind("doc: malformed JSON: ", 0), 0u);
+  EXPECT_EQ(parse_json_document(R"({"m": [[1, 2], [3]], "s": "t"})", "doc"),
+            json::parse(R"({"m": [[1, 2], [3]], "s": "t"})"));
+}
+
 }  // namespace
 }  // namespace hipbot::experiments

@@ -87,6 +87,10 @@ TEST(SolveJson, InvalidInputExitsTwoAndNamesTheField) {
       {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "solver": "exact_lp", "options": {"x": [1]}})", "options.x"},
       {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "reg": 1, "reg_m": 1, "solver": "sinkhorn_unbalanced", "warm_start": {"f": [0]}})", "warm_start"},
       {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "reg": 1, "reg_m": 1, "solver": "sinkhorn_unbalanced", "warm_start": {"f": [0, 1], "g": [0, 0]}})", "warm_start.f"},
+      // A key given twice: nlohmann::json alone would keep the last one silently.
+      {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "reg": 1, "reg": 2, "reg_m": 1, "solver": "sinkhorn_unbalanced"})", "reg"},
+      {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "solver": "exact_lp", "options": {"tol": 1e-9, "tol": 1e-3}})", "options.tol"},
+      {R"({"C": [[0, 1]], "a": [1], "b": [0.5, 0.5], "reg": 1, "reg_m": 1, "solver": "sinkhorn_unbalanced", "warm_start": {"f": [0], "g": [0, 0], "f": [1]}})", "warm_start.f"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.input);
