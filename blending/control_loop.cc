@@ -17,6 +17,14 @@ double LatencyModel::latency_s(double measured_s) const {
   return measured_s;
 }
 
+void close_episode(EpisodeMetrics& m, bool reached, double d2g, int steps) {
+  m.reached = reached;
+  m.d2g = d2g;
+  m.steps = steps;
+  m.safe = m.collisions == 0;
+  m.success = m.reached && m.safe;
+}
+
 void summarise_latencies(std::vector<double> latencies, EpisodeMetrics& m) {
   if (latencies.empty()) return;
   const double mean = std::accumulate(latencies.begin(), latencies.end(), 0.0) / latencies.size();

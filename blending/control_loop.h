@@ -78,6 +78,10 @@ struct EpisodeMetrics {
   std::vector<double> tracking_error;  // MEMA: mean TCP-to-reference distance per agent (empty elsewhere)
 };
 
+// The verdicts every episode ends with: sets reached, d2g and steps as the world reports them,
+// safe = no collision step, success = reached and safe.
+void close_episode(EpisodeMetrics& m, bool reached, double d2g, int steps);
+
 // Fills the latency fields of `m` from the measured plan times (s).
 void summarise_latencies(std::vector<double> latencies_s, EpisodeMetrics& m);
 

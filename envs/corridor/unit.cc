@@ -112,11 +112,8 @@ class CorridorWorld final : public blending::WorldUnit<CorridorConfig> {
     blending::EpisodeMetrics& m = outcome.metrics;
     blending::run_control_loop(plant, blender, setup.episode, Eigen::MatrixXd::Ones(kCorridorExperts, 1), m,
                                setup.on_plan);
-    m.reached = plant.reached();
-    m.safe = true;  // nothing to collide with
-    m.success = m.reached;
-    m.d2g = plant.distance();
-    m.steps = m.reached ? plant.step() : config.max_steps;
+    // Nothing to collide with: m.collisions stays 0, so every episode is safe.
+    blending::close_episode(m, plant.reached(), plant.distance(), plant.reached() ? plant.step() : config.max_steps);
     return outcome;
   }
 };

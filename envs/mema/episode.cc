@@ -34,12 +34,11 @@ class MemaPlant {
     blending::EpisodeMetrics& m = result_.metrics;
     const int steps = std::max(world_.steps(), 1);
     m.tracking_error = {error_sum_[0] / steps, error_sum_[1] / steps};
-    m.d2g = 0.5 * (m.tracking_error[0] + m.tracking_error[1]);
-    m.safe = m.collisions == 0;
-    m.reached = m.tracking_error[0] <= world_.config().tracking_tolerance &&
-                m.tracking_error[1] <= world_.config().tracking_tolerance;
-    m.success = m.safe && m.reached;
-    m.steps = world_.steps();
+    // "Reached": both agents tracked within the tolerance on average; d2g: their mean error.
+    blending::close_episode(m,
+                            m.tracking_error[0] <= world_.config().tracking_tolerance &&
+                                m.tracking_error[1] <= world_.config().tracking_tolerance,
+                            0.5 * (m.tracking_error[0] + m.tracking_error[1]), world_.steps());
   }
 
  private:

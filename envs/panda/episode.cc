@@ -37,12 +37,9 @@ class PandaPlant {
   double dt() const { return world_.config().dt; }
 
   void finish() {
-    blending::EpisodeMetrics& m = result_.metrics;
-    m.reached = world_.reached_target();
-    m.safe = m.collisions == 0;
-    m.success = m.reached && m.safe;
-    m.d2g = world_.distance_to_target();
-    m.steps = m.reached ? world_.steps() : world_.config().max_steps;
+    const bool reached = world_.reached_target();
+    blending::close_episode(result_.metrics, reached, world_.distance_to_target(),
+                            reached ? world_.steps() : world_.config().max_steps);
   }
 
  private:

@@ -37,12 +37,9 @@ class PlanarPlant {
   double dt() const { return world_.config().dt; }
 
   void finish() {
-    blending::EpisodeMetrics& m = result_.metrics;
-    m.reached = world_.reached_goal();
-    m.safe = m.collisions == 0;
-    m.success = m.reached && m.safe;
-    m.d2g = (world_.state().q - world_.goal()).norm();
-    m.steps = m.reached ? world_.state().step : world_.config().max_steps;
+    const bool reached = world_.reached_goal();
+    blending::close_episode(result_.metrics, reached, (world_.state().q - world_.goal()).norm(),
+                            reached ? world_.state().step : world_.config().max_steps);
   }
 
  private:
