@@ -1,7 +1,5 @@
 #include "envs/mema/rollout.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace hipbot::envs {
@@ -12,7 +10,7 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, 
   DualArmVector q = world.q(), qd = world.qd();
   MemaScene scene = scene_of(world);
   const double dt = params_.rollout_dt;
-  const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
+  const blending::StepCost step_cost(params_.tracking_weight, params_.collision_weight, params_.collision_length);
   std::array<double, kArms> cost{0.0, 0.0};
   for (int t = 1; t <= params_.horizon; ++t) {
     if (clock != nullptr && clock->expired()) {
@@ -25,9 +23,8 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, 
     for (int arm = 0; arm < kArms; ++arm) scene.references[arm] = world.reference(arm, world.time() + t * dt);
     kinematics.evaluate(q, qd);
     for (int arm = 0; arm < kArms; ++arm) {
-      const double gap = std::max(arm_clearance(kinematics, arm, scene.obstacle), 0.0);
-      cost[arm] += params_.tracking_weight * (kinematics.tcp(arm).position - scene.references[arm].position).norm() +
-                   params_.collision_weight * std::exp(-gap * gap * inv_two_l2);
+      cost[arm] += step_cost((kinematics.tcp(arm).position - scene.references[arm].position).norm(),
+                             arm_clearance(kinematics, arm, scene.obstacle));
     }
   }
   for (double& c : cost) c /= params_.horizon;
@@ -36,18 +33,12 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, 
 
 Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world, const Eigen::MatrixXd& current_beta,
                                                   const solvers::SolveClock* clock) const {
-  Eigen::MatrixXd C(kMemaExperts, kArms);
-  Eigen::MatrixXd beta = current_beta;
-  for (int arm = 0; arm < kArms; ++arm) {
-    for (int i = 0; i < kMemaExperts; ++i) {
-      beta.col(arm).setZero();
-      beta(i, arm) = 1.0;
-      C(i, arm) = rollout(world, beta, clock)[arm];
-      if (std::isinf(C(i, arm))) return {};  // cut by the clock
-    }
-    beta.col(arm) = current_beta.col(arm);
-  }
-  return C;
+  return runner_.cost_matrix(kMemaExperts, kArms, [&](int i, int arm) {
+    Eigen::MatrixXd beta = current_beta;  // the other agent keeps its blend
+    beta.col(arm).setZero();
+    beta(i, arm) = 1.0;
+    return rollout(world, beta, clock)[arm];
+  });
 }
 
 double MemaRolloutEvaluator::blended_cost(const MemaWorld& world, const Eigen::MatrixXd& beta,

@@ -3,16 +3,16 @@
 // entry (i, j) is one rollout of h steps of rollout_dt in which agent j follows expert i alone
 // and the other agent keeps its blend in force, under the world's prediction model (the joint
 // integrator, the obstacle's known bouncing motion, the references' known trajectories), scored
-// for agent j:
-//   C_ij = (1/h) sum_t [ w_t |tcp_j - ref_j(t)| + w_c exp(-max(clearance_j, 0)^2 / (2 l^2)) ],
-// clearance_j from arm_clearance (obstacle, other arm, torso, itself, floor). The agents
-// combine by `combination` in rollouts and in the world alike.
+// for agent j by blending/rollout_cost.h's step cost with d_t = |tcp_j - ref_j(t)| (w_g is the
+// tracking weight w_t) and clearance_j from arm_clearance (obstacle, other arm, torso, itself,
+// floor). The agents combine by `combination` in rollouts and in the world alike.
 
 #include <Eigen/Core>
 #include <array>
 
 #include "envs/mema/experts.h"
 #include "blending/planning_problem.h"
+#include "blending/rollout_cost.h"
 #include "envs/mema/world.h"
 
 namespace hipbot::envs {
@@ -24,11 +24,12 @@ struct MemaCostParams {
   double collision_weight = 100.0;   // w_c
   double collision_length = 0.02;    // l, m
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
+  int threads = 1;  // rollouts of different (expert, agent) pairs run on this many threads
 };
 
 class MemaRolloutEvaluator {
  public:
-  MemaRolloutEvaluator(const MemaExpertBank& bank, MemaCostParams params) : bank_(bank), params_(params) {}
+  MemaRolloutEvaluator(const MemaExpertBank& bank, MemaCostParams params) : bank_(bank), params_(params), runner_(params.threads) {}
   const MemaCostParams& params() const { return params_; }
 
   // kMemaExperts x 2.
@@ -47,6 +48,7 @@ class MemaRolloutEvaluator {
 
   const MemaExpertBank& bank_;
   MemaCostParams params_;
+  blending::RolloutRunner runner_;
 };
 
 class MemaPlanningProblem final : public blending::PlanningProblem {

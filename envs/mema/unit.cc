@@ -73,7 +73,8 @@ std::unique_ptr<blending::World> make_mema_world_unit() {
       .number("cost.collision_weight", [](C& c) -> double& { return c.cost.collision_weight; }, non_negative(1e6), "w_c")
       .number("cost.collision_length", [](C& c) -> double& { return c.cost.collision_length; }, positive(10.0), "l, m")
       .number("cost.rollout_dt", [](C& c) -> double& { return c.cost.rollout_dt; }, positive(1.0),
-              "s per rollout step");
+              "s per rollout step")
+      .integer<int>("cost.threads", [](C& c) -> int& { return c.cost.threads; }, 1, 256, "rollout threads");
   return std::make_unique<MemaWorldUnit>(
       blending::WorldInfo{"mema", "two Panda arms on a torso lift tracking antiphase circles past a moving obstacle",
                           "m", 2, {"time", "tracking_error_left", "tracking_error_right", "torso", "collision"}},

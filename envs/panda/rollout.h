@@ -2,16 +2,15 @@
 // The HiPBOT planner's cost matrix in the Panda world (paper eq. cost_matrix, as in 2D): one
 // rollout of h steps of rollout_dt per expert following that expert alone, under the world's
 // prediction model (the clamped joint-space double integrator; obstacles at constant velocity),
-// scored by
-//   C_i = (1/h) sum_t [ w_g |tcp_t - target| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
-// clearance = the smallest distance of the robot's spheres to the floor, the box walls, the
-// obstacles and, as the paper states, to the robot itself (the self-collision pairs).
-// Lengths in m.
+// scored by blending/rollout_cost.h's step cost with d_t = |tcp_t - target| and the clearance =
+// the smallest distance of the robot's spheres to the floor, the box walls, the obstacles and, as
+// the paper states, to the robot itself (the self-collision pairs). Lengths in m.
 
 #include <Eigen/Core>
 
 #include "envs/panda/experts.h"
 #include "blending/planning_problem.h"
+#include "blending/rollout_cost.h"
 #include "envs/panda/world.h"
 
 namespace hipbot::envs {
@@ -24,12 +23,13 @@ struct PandaCostParams {
   double goal_weight = 100.0;      // w_g per m (1 per cm)
   double collision_weight = 100.0; // w_c
   double collision_length = 0.02;  // l, m
+  int threads = 1;  // rollouts of different experts run on this many threads
 };
 
 class PandaRolloutEvaluator {
  public:
   PandaRolloutEvaluator(const PandaExpertBank& bank, PandaCostParams params)
-      : bank_(bank), params_(params) {}
+      : bank_(bank), params_(params), runner_(params.threads) {}
 
   // n x 1 (n = kPandaExperts), for the world's current state; 0 x 0 when `clock` expired
   // between rollouts.
@@ -48,6 +48,7 @@ class PandaRolloutEvaluator {
 
   const PandaExpertBank& bank_;
   PandaCostParams params_;
+  blending::RolloutRunner runner_;
 };
 
 // One planning instant of the Panda world (m = 1 agent); refers to both arguments.

@@ -81,6 +81,7 @@ std::unique_ptr<blending::World> make_panda_world_unit() {
       .number("cost.collision_length", [](C& c) -> double& { return c.cost.collision_length; }, positive(10.0), "l, m")
       .number("cost.rollout_dt", [](C& c) -> double& { return c.cost.rollout_dt; }, positive(1.0),
               "s per rollout step (h = 10 looks 0.5 s ahead)")
+      .integer<int>("cost.threads", [](C& c) -> int& { return c.cost.threads; }, 1, 256, "rollout threads")
       .number("experts.goal.gain", [](C& c) -> double& { return c.experts.goal.gain; }, non_negative(1e6),
               "the target attractor's gain")
       .number("experts.goal.w_u", [](C& c) -> double& { return c.experts.goal.w_u; }, positive(1e6),

@@ -16,9 +16,7 @@ PlanningState snapshot(const PlanarWorld& world) {
 PlanarRolloutEvaluator::PlanarRolloutEvaluator(const PlanarExpertBank& bank,
                                                PlanarWorldConfig world,
                                                RolloutCostParams params)
-    : bank_(bank), world_(world), params_(params) {
-  if (params_.threads > 1) pool_ = std::make_unique<blending::ThreadPool>(params_.threads);
-}
+    : bank_(bank), world_(world), params_(params), runner_(params.threads) {}
 
 template <typename Policy>
 double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const solvers::SolveClock* clock,
@@ -27,7 +25,7 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const so
   std::vector<PlanarObstacle> predicted = state.obstacles;  // moved in place each step
   const double dt = world_.dt;
   const double r = world_.robot_radius;
-  const double inv_two_l2 = 1.0 / (2.0 * params_.collision_length * params_.collision_length);
+  const blending::StepCost step_cost(params_.goal_weight, params_.collision_weight, params_.collision_length);
   double cost = 0.0;
   for (int t = 1; t <= params_.horizon; ++t) {
     if (clock != nullptr && clock->expired()) return std::numeric_limits<double>::infinity();
@@ -41,9 +39,7 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const so
     for (const PlanarObstacle& o : predicted) {
       clearance = std::min(clearance, signed_distance(o, q, Vec2::Zero()).distance - r);
     }
-    const double clipped = std::max(clearance, 0.0);
-    cost += params_.goal_weight * (q - state.goal).norm() +
-            params_.collision_weight * std::exp(-clipped * clipped * inv_two_l2);
+    cost += step_cost((q - state.goal).norm(), clearance);
   }
   return cost / params_.horizon;
 }
@@ -51,31 +47,21 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const so
 Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
                                                     const Eigen::MatrixXd& current_beta,
                                                     const solvers::SolveClock* clock) const {
-  const int n = experts(state);
   const double r = world_.robot_radius;
-  Eigen::MatrixXd C(n, 1);
-  auto rollout_of_expert = [&](int i) {
+  return runner_.cost_matrix(experts(state), 1, [&](int i, int) {
     if (params_.policy == RolloutPolicy::kIndividual) {
-      C(i, 0) = rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
-                                        const std::vector<PlanarObstacle>& obstacles) {
+      return rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
+                                            const std::vector<PlanarObstacle>& obstacles) {
         return bank_.expert_action(i, q, qdot, state.goal, obstacles, r);
       });
-    } else {
-      Eigen::VectorXd beta = current_beta.col(0);
-      beta[i] *= params_.emphasis;
-      C(i, 0) = rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
-                                        const std::vector<PlanarObstacle>& obstacles) {
-        return bank_.action(beta, q, qdot, state.goal, obstacles, r);
-      });
     }
-  };
-  if (pool_) {
-    pool_->parallel_for(n, rollout_of_expert);
-  } else {
-    for (int i = 0; i < n; ++i) rollout_of_expert(i);
-  }
-  if (C.array().isInf().any()) return {};  // a rollout was cut by the clock
-  return C;
+    Eigen::VectorXd beta = current_beta.col(0);
+    beta[i] *= params_.emphasis;
+    return rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
+                                          const std::vector<PlanarObstacle>& obstacles) {
+      return bank_.action(beta, q, qdot, state.goal, obstacles, r);
+    });
+  });
 }
 
 double PlanarRolloutEvaluator::blended_cost(const PlanningState& state, const Eigen::MatrixXd& beta,

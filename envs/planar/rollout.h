@@ -3,14 +3,11 @@
 //
 // cost_matrix: one rollout of h steps per (expert i, agent j) under the world's prediction model
 // (the robot's own double integrator; obstacles at constant velocity), scored by
-//   C_ij = (1/h) sum_{t=1..h} [ w_g |q_t - goal| + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)) ],
-// clearance = signed distance of the robot's surface to the nearest obstacle (px). The paper's
-// exp(-SDF^2 / 2l^2) falls again inside an obstacle; clipping at 0 makes penetration cost the
-// full w_c.
+// blending/rollout_cost.h's step cost with d_t = |q_t - goal| and the clearance of the robot's
+// disc to the nearest obstacle (px).
 // blended_cost: one rollout of the policy blended with beta, scored by the same terms.
 
 #include <Eigen/Core>
-#include <memory>
 #include <optional>
 #include <string_view>
 #include <string>
@@ -19,7 +16,7 @@
 #include "envs/planar/experts.h"
 #include "blending/parameters.h"
 #include "blending/planning_problem.h"
-#include "blending/thread_pool.h"
+#include "blending/rollout_cost.h"
 #include "envs/planar/world.h"
 
 namespace hipbot::envs {
@@ -73,7 +70,7 @@ class PlanarRolloutEvaluator {
   const PlanarExpertBank& bank_;
   PlanarWorldConfig world_;
   RolloutCostParams params_;
-  std::unique_ptr<blending::ThreadPool> pool_;  // only with params_.threads > 1
+  blending::RolloutRunner runner_;
 };
 
 // One planning instant of a planar world (m = 1 agent); refers to both arguments.

@@ -49,7 +49,7 @@ struct RunOptions {
       {"--obstacle-speed", "{env}.obstacle_speed", "obstacle speed in the world's length unit per s"},
       {"--obstacle-accel", "{env}.obstacle_accel", "Brownian obstacle acceleration (maze)"},
       {"--curl-gain", "{env}.experts.curl.gain", "the curl experts' gain"},
-      {"--threads", "{env}.cost.threads", "rollout threads (planar worlds)"},
+      {"--threads", "{env}.cost.threads", "rollout threads"},
   };
 };
 

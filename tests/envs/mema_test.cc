@@ -117,6 +117,26 @@ TEST(Mema, CostMatrixHasOneColumnPerAgentAndEveryBlenderPlansOnIt) {
   }
 }
 
+TEST(Mema, ThreadedRolloutsGiveTheSameCostMatrix) {
+  const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 4);
+  const MemaExpertBank bank;
+  MemaCostParams threaded_params;
+  threaded_params.threads = 2;
+  const MemaRolloutEvaluator serial(bank, {}), threaded(bank, threaded_params);
+  // Unequal temperatures: entry (i, j) keeps the other agent's blend, so the two columns differ
+  // from the all-ones case and from each other.
+  Eigen::MatrixXd current = Eigen::MatrixXd::Ones(kMemaExperts, 2);
+  current(0, 0) = 5.0;
+  current(1, 1) = 0.2;
+  const Eigen::MatrixXd C = serial.cost_matrix(world, current);
+  ASSERT_EQ(C.rows(), kMemaExperts);
+  ASSERT_EQ(C.cols(), 2);
+  EXPECT_NE(C, serial.cost_matrix(world, Eigen::MatrixXd::Ones(kMemaExperts, 2)));
+  for (int repeat = 0; repeat < 3; ++repeat) ASSERT_EQ(threaded.cost_matrix(world, current), C);
+  const solvers::SolveClock expired(0.0);
+  EXPECT_EQ(threaded.cost_matrix(world, current, &expired).size(), 0);
+}
+
 TEST(Mema, AnEpisodeReportsBothAgentsTrackingErrors) {
   envs::MemaWorldConfig config;
   config.max_steps = 60;

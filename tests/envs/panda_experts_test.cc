@@ -232,6 +232,21 @@ TEST(PandaRollout, CostMatrixRanksTheTargetBelowTheDamper) {
   EXPECT_GT(PandaRolloutEvaluator::clearance(world.kinematics(), scene_of(world)), 0.0);
 }
 
+TEST(PandaRollout, ThreadedRolloutsGiveTheSameCostMatrix) {
+  const envs::PandaWorld world = envs::make_panda_box_world(envs::default_panda_model(), {}, 8);
+  const PandaExpertBank bank;
+  PandaCostParams threaded_params;
+  threaded_params.threads = 2;
+  const PandaRolloutEvaluator serial(bank, {}), threaded(bank, threaded_params);
+  const Eigen::MatrixXd C = serial.cost_matrix(world);
+  ASSERT_EQ(C.rows(), kPandaExperts);
+  for (int repeat = 0; repeat < 5; ++repeat) ASSERT_EQ(threaded.cost_matrix(world), C);
+  // An expired clock cuts the rollouts: no matrix, on any number of threads.
+  const solvers::SolveClock expired(0.0);
+  EXPECT_EQ(serial.cost_matrix(world, &expired).size(), 0);
+  EXPECT_EQ(threaded.cost_matrix(world, &expired).size(), 0);
+}
+
 // The episode runner on fixed seeds: HiPBOT (planning every step) reaches the target through
 // three moving obstacles without a collision; two runs of the same seed are identical; RMPflow
 // and HiPBOT plan as many times as there are steps.

@@ -130,6 +130,7 @@ mema:                               # world: two Panda arms on a torso lift trac
     collision_weight: 100.0         # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step; (0, 1]
+    threads: 1                      # rollout threads; [1, 256]
 
 panda:                              # world: 7-DoF Panda, box to box among sphere obstacles (static or moving) (lengths in m)
   dynamic: false                    # the obstacles move as dynamic_motion says
@@ -145,6 +146,7 @@ panda:                              # world: 7-DoF Panda, box to box among spher
     collision_weight: 100.0         # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step (h = 10 looks 0.5 s ahead); (0, 1]
+    threads: 1                      # rollout threads; [1, 256]
   experts:
     goal:
       gain: 4.0                     # the target attractor's gain; [0, 1e+06]

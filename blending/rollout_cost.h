@@ -1,0 +1,65 @@
+#pragma once
+// What every world's rollouts share (paper eq. cost_matrix): the per-step cost term and the
+// running of independent rollouts into a cost matrix, on one thread or several.
+//
+// A rollout follows a policy for h steps under the world's prediction model; its cost is the mean
+// over the steps of
+//   w_g d_t + w_c exp(-max(clearance_t, 0)^2 / (2 l^2)),
+// d_t = distance of the agent's task point to its goal (or reference) at step t, clearance_t = the
+// signed distance of the robot's surface to the nearest obstacle, both in the world's length unit;
+// l is in that unit too. The paper's exp(-SDF^2 / 2l^2) falls again inside an obstacle; clipping at
+// 0 makes penetration cost the full w_c.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "blending/thread_pool.h"
+
+namespace hipbot::blending {
+
+class StepCost {
+ public:
+  StepCost(double goal_weight, double collision_weight, double collision_length)
+      : goal_weight_(goal_weight),
+        collision_weight_(collision_weight),
+        inv_two_l2_(1.0 / (2.0 * collision_length * collision_length)) {}
+
+  double operator()(double goal_distance, double clearance) const {
+    const double gap = std::max(clearance, 0.0);
+    return goal_weight_ * goal_distance + collision_weight_ * std::exp(-gap * gap * inv_two_l2_);
+  }
+
+ private:
+  double goal_weight_, collision_weight_, inv_two_l2_;
+};
+
+// Runs the rollouts of one cost matrix, each (expert, agent) pair independently. With threads > 1
+// they spread over a pool; every entry depends only on its pair, so the matrix is the same for any
+// number of threads.
+class RolloutRunner {
+ public:
+  explicit RolloutRunner(int threads) {
+    if (threads > 1) pool_ = std::make_unique<ThreadPool>(threads);
+  }
+
+  // C(i, j) = rollout(i, j); 0 x 0 when a rollout was cut by the planning clock (returned +inf).
+  Eigen::MatrixXd cost_matrix(int experts, int agents, const std::function<double(int, int)>& rollout) const {
+    Eigen::MatrixXd C(experts, agents);
+    const std::function<void(int)> entry = [&](int k) { C(k % experts, k / experts) = rollout(k % experts, k / experts); };
+    if (pool_) {
+      pool_->parallel_for(experts * agents, entry);
+    } else {
+      for (int k = 0; k < experts * agents; ++k) entry(k);
+    }
+    if (C.array().isInf().any()) return {};
+    return C;
+  }
+
+ private:
+  std::unique_ptr<ThreadPool> pool_;  // only with threads > 1
+};
+
+}  // namespace hipbot::blending
