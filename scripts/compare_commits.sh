@@ -4,13 +4,17 @@
 # "N rows, M differ" (scripts/compare_rows.py: episodes matched by world, method, seed and the
 # fields that name a cell; every other field compared except the timings). Not for CI: the
 # slices take tens of minutes.
-#   scripts/compare_commits.sh A B [WORKDIR]
+#   scripts/compare_commits.sh A B [WORKDIR [SLICE...]]   (SLICE: e.g. panda_obstacles:0:10)
+# Every slice runs even when an earlier one differs; the exit code is 1 when any differs.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 a="$1"; b="$2"
 work="${3:-$(mktemp -d)}"
+shift $(( $# < 3 ? $# : 3 ))
 # experiment:first_seed:seed_count
 slices=(quick:0:10 table1_static:0:20 table2_dynamic:0:20 panda_obstacles:0:10 mema:0:10)
+if [ $# -gt 0 ]; then slices=("$@"); fi
+status=0
 
 build() {  # commit -> its worktree, built
   local commit="$1" tree="$work/tree-$1"
@@ -30,5 +34,6 @@ for slice in "${slices[@]}"; do
     "$tree/build/experiments/hipbot" experiment "$config" --out "$work/out-$name-$commit" --jobs 2 2>/dev/null
   done
   printf '%s: ' "$name"
-  /usr/bin/python3 "$root/scripts/compare_rows.py" "$work/out-$name-$a/results.jsonl" "$work/out-$name-$b/results.jsonl"
+  /usr/bin/python3 "$root/scripts/compare_rows.py" "$work/out-$name-$a/results.jsonl" "$work/out-$name-$b/results.jsonl" || status=1
 done
+exit "$status"

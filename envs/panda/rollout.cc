@@ -1,5 +1,7 @@
 #include "envs/panda/rollout.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace hipbot::envs {
@@ -15,7 +17,11 @@ double PandaRolloutEvaluator::rollout(const PandaWorld& world, const Eigen::Ref<
   const PandaModel& m = kinematics.model();
   const double dt = params_.rollout_dt;
   PandaVector q = world.q(), qd = world.qd();
-  const blending::StepCost step_cost(params_.goal_weight, params_.collision_weight, params_.collision_length);
+  // blending::StepCost's terms, with the collision exponent divided by 2 l^2 where StepCost
+  // multiplies by its reciprocal: the one-ulp difference changes 200 of 400 Panda episodes of
+  // scripts/compare_commits.sh (the HiPBOT rows; the Panda world amplifies it), so the Panda keeps
+  // its arithmetic until its published results are regenerated with the shared one.
+  const double two_l2 = 2.0 * params_.collision_length * params_.collision_length;
   double cost = 0.0;
   kinematics.evaluate(q, qd);  // the world's kinematics are at (q, qd) already; kept explicit
   for (int t = 0; t < params_.horizon; ++t) {
@@ -23,7 +29,9 @@ double PandaRolloutEvaluator::rollout(const PandaWorld& world, const Eigen::Ref<
     integrate_joints(m, dt, bank_.action(beta, kinematics, q, qd, scene), q, qd);
     for (SphereObstacle& o : scene.obstacles) o.centre += dt * o.velocity;
     kinematics.evaluate(q, qd);
-    cost += step_cost((kinematics.tcp().position - scene.target).norm(), clearance(kinematics, scene));
+    const double gap = std::max(clearance(kinematics, scene), 0.0);
+    cost += params_.goal_weight * (kinematics.tcp().position - scene.target).norm() +
+            params_.collision_weight * std::exp(-gap * gap / two_l2);
   }
   return cost / params_.horizon;
 }
