@@ -7,6 +7,10 @@ hipbot_module(experiments
     build_info.cc
     config_tree.cc
     run_spec.cc
+    output_files.cc
+    results_store.cc
+    results_folder.cc
+    provenance.cc
     sweep.cc
   PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs
   PRIVATE_DEPS yaml-cpp
@@ -23,6 +27,16 @@ add_custom_target(hipbot_version_header
   COMMENT "hipbot version and commit")
 add_dependencies(hipbot_experiments hipbot_version_header)
 target_include_directories(hipbot_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# How it was built, for the results' provenance (meta.json history): set at configure time, which
+# is when these change.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" hipbot_build_type_upper)
+set(hipbot_build_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${hipbot_build_type_upper}}")
+if(HIPBOT_NATIVE_ARCH)
+  string(APPEND hipbot_build_flags " -march=native -mno-avx512f")
+endif()
+string(STRIP "${hipbot_build_flags}" hipbot_build_flags)
+set_source_files_properties(build_info.cc PROPERTIES COMPILE_DEFINITIONS
+  "HIPBOT_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";HIPBOT_BUILD_FLAGS=\"${hipbot_build_flags}\";HIPBOT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 
 add_executable(hipbot main.cc
   cli/solve_command.cc cli/solvers_command.cc cli/compare_command.cc cli/run_command.cc

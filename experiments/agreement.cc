@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <istream>
+#include <sstream>
 #include <ostream>
 
 #include "solvers/solver_registry.h"
@@ -23,7 +24,8 @@ Eigen::MatrixXd per_agent(const Eigen::MatrixXd& plan) {
 
 }  // namespace
 
-std::vector<SolveRequest> read_problem_lines(std::istream& in) {
+std::vector<SolveRequest> read_problem_lines(std::istream& stream, long long max_bytes) {
+  std::istringstream in(read_capped(stream, max_bytes, "file"));
   std::vector<SolveRequest> problems;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -46,6 +48,7 @@ AgreementReport agree(const std::vector<SolveRequest>& problems,
     if (s == nullptr) throw InputError("solvers: unknown or unavailable solver '" + name + "'");
     chosen.push_back(s);
   }
+  if (problems.empty()) throw InputError("file: no problems in the input");
   AgreementReport report;
   report.problems = static_cast<int>(problems.size());
   report.solvers.resize(chosen.size());
@@ -107,10 +110,37 @@ AgreementReport agree(const std::vector<SolveRequest>& problems,
       }
     }
   }
+  bool any = false;
   for (SolverAgreement& row : report.solvers) {
     if (row.problems > 0) row.mean_time_s /= row.problems;
+    any = any || row.problems > 0;
   }
+  if (!any) throw InputError("solvers: none of the chosen solvers accepts these problems (their class or size)");
   return report;
+}
+
+nlohmann::json agreement_json(const AgreementReport& report) {
+  auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  nlohmann::json rows = nlohmann::json::array();
+  for (size_t k = 0; k < report.solvers.size(); ++k) {
+    const SolverAgreement& row = report.solvers[k];
+    if (row.problems == 0) continue;
+    nlohmann::json against = nlohmann::json::object();
+    for (size_t t = 0; t < report.solvers.size(); ++t) {
+      if (report.solvers[t].problems > 0) against[report.solvers[t].solver] = number(report.pairwise[k][t]);
+    }
+    rows.push_back({{"solver", row.solver},
+                    {"problems", row.problems},
+                    {"converged", row.converged},
+                    {"other_statuses", row.other_statuses},
+                    {"mean_time_s", row.mean_time_s},
+                    {"max_time_s", row.max_time_s},
+                    {"max_plan_difference", number(row.max_plan_difference)},
+                    {"max_beta_difference", number(row.max_beta_difference)},
+                    {"max_objective_gap", number(row.max_objective_gap)},
+                    {"beta_difference_to", against}});
+  }
+  return {{"problems", report.problems}, {"solvers", rows}};
 }
 
 void print_agreement(const AgreementReport& report, std::ostream& out) {

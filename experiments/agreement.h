@@ -3,6 +3,8 @@
 // `hipbot run --record-costs`) solved by every available solver that accepts it; how far the
 // solvers' plans and objectives are apart, solver against solver, and their time per solve.
 
+#include <nlohmann/json.hpp>
+
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -37,10 +39,14 @@ struct AgreementReport {
   std::vector<std::vector<double>> pairwise;
 };
 
-// `solvers` empty: every available solver. Throws InputError for an unreadable line (naming it).
+// `solvers` empty: every available solver. Throws InputError for an unreadable line (naming it),
+// for no problems at all, and when no chosen solver accepts any of them.
 AgreementReport agree(const std::vector<SolveRequest>& problems,
                       const std::vector<std::string>& solvers);
-std::vector<SolveRequest> read_problem_lines(std::istream& in);
+// One problem per line; blank lines skipped. Reads at most max_bytes (read_capped).
+std::vector<SolveRequest> read_problem_lines(std::istream& in, long long max_bytes = kDefaultMaxInputBytes);
 void print_agreement(const AgreementReport& report, std::ostream& out);
+// One object: {"problems", "solvers": [{solver, problems, converged, ..., beta_difference_to}]}.
+nlohmann::json agreement_json(const AgreementReport& report);
 
 }  // namespace hipbot::experiments

@@ -47,7 +47,16 @@ json scalar(const YAML::Node& node) {
   return text;
 }
 
-json convert(const YAML::Node& node, const std::string& where) {
+// Aliases let a few hundred bytes stand for billions of values ("billion laughs"); the tree is
+// cut off long before it could exhaust memory.
+constexpr size_t kMaxConfigValues = 1'000'000;
+constexpr size_t kMaxConfigBytes = 16u << 20;
+
+json convert(const YAML::Node& node, const std::string& where, size_t& values) {
+  if (++values > kMaxConfigValues) {
+    throw ConfigError((where.empty() ? std::string("config") : where) + ": the document expands to more than " +
+                      std::to_string(kMaxConfigValues) + " values (through YAML aliases?)");
+  }
   switch (node.Type()) {
     case YAML::NodeType::Map: {
       json object = json::object();
@@ -56,14 +65,14 @@ json convert(const YAML::Node& node, const std::string& where) {
         const std::string key = entry.first.Scalar();
         const std::string path = where.empty() ? key : where + "." + key;
         if (object.contains(key)) throw ConfigError(path + ": duplicate key");
-        object[key] = convert(entry.second, path);
+        object[key] = convert(entry.second, path, values);
       }
       return object;
     }
     case YAML::NodeType::Sequence: {
       json array = json::array();
       size_t k = 0;
-      for (const auto& item : node) array.push_back(convert(item, where + "[" + std::to_string(k++) + "]"));
+      for (const auto& item : node) array.push_back(convert(item, where + "[" + std::to_string(k++) + "]", values));
       return array;
     }
     case YAML::NodeType::Scalar: return scalar(node);
@@ -74,6 +83,9 @@ json convert(const YAML::Node& node, const std::string& where) {
 }  // namespace
 
 json parse_yaml_config(const std::string& text, const std::string& what) {
+  if (text.size() > kMaxConfigBytes) {
+    throw ConfigError(what + ": larger than " + std::to_string(kMaxConfigBytes >> 20) + " MiB; not a config file");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -81,7 +93,8 @@ json parse_yaml_config(const std::string& text, const std::string& what) {
     throw ConfigError(what + ": malformed YAML: " + error.what());
   }
   try {
-    json tree = convert(root, "");
+    size_t values = 0;
+    json tree = convert(root, "", values);
     return tree.is_null() ? json::object() : tree;  // an empty file changes nothing
   } catch (const YAML::Exception& error) {
     throw ConfigError(what + ": unexpected YAML shape: " + error.what());

@@ -3,7 +3,8 @@
 // JSON tree that the schemas read (blending/parameters.h). Scalars are typed as YAML 1.2's core
 // schema types them (integer, float, true/false, null, else string); .inf / -.inf stay the
 // strings ".inf" / "-.inf" and .nan the string ".nan" (refused by every number key). A quoted
-// scalar is always a string. Duplicate keys and non-scalar keys are refused.
+// scalar is always a string. Duplicate keys and non-scalar keys are refused, and so are documents
+// over 16 MiB or expanding (through aliases) to over a million values.
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,13 +1,35 @@
 // hipbot: the command-line tool. Each subcommand is one file in experiments/cli/.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <iostream>
 #include <vector>
 
 #include "experiments/build_info.h"
 #include "experiments/cli/commands.h"
+#include "experiments/provenance.h"
+
+namespace {
+
+// Exit code 1 when standard output could not take everything (a full disk, /dev/full, a closed
+// pipe): the caller would otherwise read a truncated answer as a whole one.
+int checked_stdout(int code) {
+  std::cout.flush();
+  if (std::cout && std::fflush(stdout) == 0) return code;
+  std::cerr << "stdout: write failed\n";
+  return code == 0 ? 1 : code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hipbot::cli;
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG and is reported, instead of the
+  // process dying of SIGXFSZ with a file cut short.
+  std::signal(SIGXFSZ, SIG_IGN);
+  hipbot::experiments::set_command_line(argc, argv);
   CLI::App app{"hipbot: hierarchical policy blending as optimal transport"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hipbot " + hipbot::experiments::build_version() + " (commit " +
@@ -21,10 +43,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     // Help and version exit 0; every usage error is invalid input: exit code 2.
-    return app.exit(error) == 0 ? 0 : 2;
+    return checked_stdout(app.exit(error) == 0 ? 0 : 2);
   }
   for (const auto& [subcommand, action] : commands) {
-    if (*subcommand) return action();
+    if (!*subcommand) continue;
+    try {
+      return checked_stdout(action());
+    } catch (const std::exception& error) {  // write failures (OutputError) and anything unforeseen
+      std::cerr << error.what() << '\n';
+      return checked_stdout(1);
+    }
   }
   return 2;  // unreachable: require_subcommand(1)
 }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <stdexcept>
 
+#include "experiments/output_files.h"
 #include "experiments/solve_json.h"
 
 namespace hipbot::experiments {
@@ -218,12 +220,13 @@ RunOutcome run_episode(const RunSpec& spec) {
   setup.seed = spec.seed;
   setup.horizon = spec.horizon;
   setup.episode = spec.episode;
-  std::ofstream trajectory, costs;
+  // Written whole or not at all (output_files.h): an episode that fails, or a full disk, leaves
+  // no truncated file behind.
+  std::optional<AtomicOutput> trajectory, costs;
   if (!spec.trajectory_csv.empty()) {
-    trajectory.open(spec.trajectory_csv);
-    if (!trajectory) throw std::invalid_argument("trajectory: cannot write '" + spec.trajectory_csv + "'");
-    trajectory.precision(10);
-    setup.trajectory = &trajectory;
+    trajectory.emplace(spec.trajectory_csv, "trajectory");
+    trajectory->stream().precision(10);
+    setup.trajectory = &trajectory->stream();
     setup.episode.record_trajectory = true;
   }
   if (!spec.record_costs_jsonl.empty()) {
@@ -231,21 +234,20 @@ RunOutcome run_episode(const RunSpec& spec) {
       throw std::invalid_argument("record_costs: only a blender that poses OT problems records them (" +
                                   spec.method + " does not)");
     }
-    costs.open(spec.record_costs_jsonl);
-    if (!costs) throw std::invalid_argument("record_costs: cannot write '" + spec.record_costs_jsonl + "'");
+    costs.emplace(spec.record_costs_jsonl, "record_costs");
     const std::string solver = type.solver(spec.blender_section());
     // Cold problems: a warm start depends on the solver that made it.
-    setup.on_plan = [&costs, solver](const blending::PlanResult& plan) {
+    setup.on_plan = [out = &costs->stream(), solver](const blending::PlanResult& plan) {
       if (!plan.ot_problem) return;
       solvers::OtProblem problem = *plan.ot_problem;
       problem.warm_start.reset();
-      costs << problem_to_json(problem, solver) << '\n';
+      *out << problem_to_json(problem, solver) << '\n';
     };
   }
   RunOutcome outcome;
   outcome.episode = world.run(spec.world_section(), setup, *blender);
-  if (trajectory.is_open() && !trajectory.flush()) throw std::invalid_argument("trajectory: write failed");
-  if (costs.is_open() && !costs.flush()) throw std::invalid_argument("record_costs: write failed");
+  if (trajectory) trajectory->commit();
+  if (costs) costs->commit();
 
   const blending::EpisodeMetrics& m = outcome.episode.metrics;
   const bool plans = type.info().plans;

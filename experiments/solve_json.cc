@@ -250,11 +250,26 @@ std::string result_to_json(const solvers::OtResult& result) {
   return out.str();
 }
 
-int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat) {
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+std::string read_capped(std::istream& in, long long max_bytes, const std::string& field) {
+  std::string text;
+  char buffer[1 << 16];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    const std::streamsize n = in.gcount();
+    if (static_cast<long long>(text.size()) + n > max_bytes) {
+      throw InputError(field + ": the input exceeds " + std::to_string(max_bytes) +
+                       " bytes (--max-input-bytes raises the cap)");
+    }
+    text.append(buffer, static_cast<size_t>(n));
+  }
+  if (in.bad()) throw InputError(field + ": cannot read the input");
+  return text;
+}
+
+int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat, long long max_bytes) {
   SolveRequest request;
   try {
-    request = parse_solve_request(text);
+    request = parse_solve_request(read_capped(in, max_bytes, "file"));
   } catch (const InputError& error) {
     err << error.what() << '\n';
     return 2;

@@ -44,10 +44,19 @@ std::string result_to_json(const solvers::OtResult& result);
 // to the same numbers (17 significant digits). One line; `hipbot run --record-costs` writes these.
 std::string problem_to_json(const solvers::OtProblem& problem, const std::string& solver);
 
+// The cap on what `hipbot solve` and `hipbot agree` read (1 GiB; --max-input-bytes changes it): a
+// larger input is refused, not read until memory runs out (`hipbot solve /dev/zero`).
+inline constexpr long long kDefaultMaxInputBytes = 1LL << 30;
+
+// Reads `in` to its end. Throws InputError "<field>: the input exceeds N bytes (...)" past
+// max_bytes, and "<field>: cannot read ..." when the stream fails (a directory, say).
+std::string read_capped(std::istream& in, long long max_bytes, const std::string& field);
+
 // `hipbot solve`: reads a request, solves it with the registry, prints one line. Returns the exit
 // code: 0 when a result was printed, 2 for invalid input ("field: reason" on err, nothing on out).
 // With repeat > 1 the problem is solved that many times and time_s is the fastest solve (for
 // timing comparisons from other tools; the printed result is the last solve's).
-int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat = 1);
+int run_solve(std::istream& in, std::ostream& out, std::ostream& err, int repeat = 1,
+              long long max_bytes = kDefaultMaxInputBytes);
 
 }  // namespace hipbot::experiments

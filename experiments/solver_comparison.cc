@@ -95,4 +95,24 @@ void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out)
          "approximate (hipbot solvers): judge it by obj.gap.\n";
 }
 
+nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows) {
+  auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  nlohmann::json out = nlohmann::json::array();
+  for (const ComparisonRow& row : rows) {
+    const solvers::OtResult& r = row.result;
+    const double nan = std::nan("");
+    out.push_back({{"problem", row.case_name},
+                   {"solver", r.solver},
+                   {"status", std::string(to_string(r.status))},
+                   {"iterations", r.iterations},
+                   {"time_s", r.time_s},
+                   {"objective", number(r.evaluation ? r.evaluation->objective : nan)},
+                   {"optimality_residual", number(r.evaluation ? r.evaluation->optimality_residual.value_or(nan) : nan)},
+                   {"marginal_residual", number(r.evaluation ? r.evaluation->marginal_residual : nan)},
+                   {"plan_difference", number(row.plan_difference)},
+                   {"objective_gap", number(row.objective_gap)}});
+  }
+  return out;
+}
+
 }  // namespace hipbot::experiments

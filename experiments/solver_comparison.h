@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "solvers/ot_problem.h"
 #include "solvers/ot_result.h"
 
@@ -34,5 +36,7 @@ std::vector<ComparisonCase> default_comparison_cases(std::uint64_t seed);
 std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cases);
 
 void print_comparison(const std::vector<ComparisonRow>& rows, std::ostream& out);
+// One object per row (non-finite numbers as null), for pandas.
+nlohmann::json comparison_json(const std::vector<ComparisonRow>& rows);
 
 }  // namespace hipbot::experiments

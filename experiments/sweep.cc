@@ -23,6 +23,9 @@
 #include <thread>
 
 #include "experiments/build_info.h"
+#include "experiments/output_files.h"
+#include "experiments/provenance.h"
+#include "experiments/results_store.h"
 #include "experiments/config_tree.h"
 #include "solvers/solver_registry.h"
 
@@ -32,55 +35,19 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string flatten(const json& params, const std::string& prefix = "") {
-  std::string out;
-  for (const auto& [key, value] : params.items()) {
-    const std::string name = prefix.empty() ? key : prefix + "." + key;
-    const std::string part = value.is_object() ? flatten(value, name)
-                                               : name + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
-    out += (out.empty() ? "" : " ") + part;
-  }
-  return out;
-}
-
+// Experiment files and config.yaml: read whole, up to a little over what the YAML reader takes
+// (config_tree.h), so that /dev/zero or a folder is refused rather than read without end.
 std::string read_text(const std::string& path, const std::string& field) {
-  std::ifstream in(path);
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw ConfigError(field + ": '" + path + "' is a folder");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(field + ": cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw ConfigError("out: cannot write '" + path.string() + "'");
-}
-
-std::string machine_description() {
-  json m;
-  utsname u{};
-  if (uname(&u) == 0) m["uname"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
-  m["cores"] = std::thread::hardware_concurrency();
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) == 0) {
-      m["cpu"] = line.substr(line.find(':') + 2);
-      break;
-    }
-  }
-  return m.dump();
-}
-
-// One finished row: a whole line with one write(2) on an O_APPEND descriptor.
-void append_row(int fd, const json& row) {
-  const std::string line = row.dump() + "\n";
-  size_t written = 0;
-  while (written < line.size()) {
-    const ssize_t n = ::write(fd, line.data() + written, line.size() - written);
-    if (n < 0) throw std::runtime_error(std::string("results: write failed: ") + std::strerror(errno));
-    written += static_cast<size_t>(n);
-  }
+  constexpr size_t kCap = (16u << 20) + 1;
+  std::string text(kCap, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(kCap));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (in.bad()) throw ConfigError(field + ": cannot read '" + path + "'");
+  return text;
 }
 
 json episode_row(const Episode& episode) {
@@ -102,6 +69,17 @@ constexpr long long kMaxEpisodes = 1'000'000;
 Experiment expand_experiment(const json& root, const std::string& yaml_text);
 
 }  // namespace
+
+std::string describe_params(const json& params, const std::string& prefix) {
+  std::string out;
+  for (const auto& [key, value] : params.items()) {
+    const std::string name = prefix.empty() ? key : prefix + "." + key;
+    const std::string part = value.is_object() ? describe_params(value, name)
+                                               : name + "=" + (value.is_string() ? value.get<std::string>() : value.dump());
+    out += (out.empty() ? "" : " ") + part;
+  }
+  return out;
+}
 
 Experiment load_experiment(const std::string& yaml_text) {
   const json root = parse_yaml_config(yaml_text, "experiment");
@@ -200,33 +178,38 @@ Experiment expand_experiment(const json& r, const std::string& yaml_text) {
     return blending::WorldRegistry::instance().find(key) != nullptr ||
            blending::BlenderRegistry::instance().find(key) != nullptr;
   };
+  experiment.first_seed = first_seed;
+  experiment.seed_count = seed_count;
   for (size_t v = 0; v < variants.size(); ++v) {
     for (const json& point : points) {
-      for (long long seed = first_seed; seed < first_seed + seed_count; ++seed) {
-        Episode episode;
-        episode.params = variants[v];
-        episode.params.merge_patch(point);
-        episode.params["seed"] = seed;
-        json full = base;
-        full.merge_patch(episode.params);
-        const std::string env = full.value("env", RunSpec{}.env), method = full.value("method", RunSpec{}.method);
-        for (const auto& [key, value] : base.items()) {
-          if (!is_section(key)) continue;
-          if (key == env || key == method) {
-            base_sections_used.insert(key);
-          } else if (!episode.params.contains(key)) {
-            full.erase(key);
-          }
+      ExperimentCell cell;
+      cell.params = variants[v];
+      cell.params.merge_patch(point);
+      cell.config = base;
+      cell.config.merge_patch(cell.params);
+      const std::string env = cell.config.value("env", RunSpec{}.env);
+      const std::string method = cell.config.value("method", RunSpec{}.method);
+      for (const auto& [key, value] : base.items()) {
+        if (!is_section(key)) continue;
+        if (key == env || key == method) {
+          base_sections_used.insert(key);
+        } else if (!cell.params.contains(key)) {
+          cell.config.erase(key);
         }
+      }
+      // Seeds enter no check but their own range: the first and the last stand for all.
+      for (const long long seed : {first_seed, first_seed + seed_count - 1}) {
+        json full = cell.config;
+        full["seed"] = seed;
         try {
-          episode.spec = resolve_run_config(full);
+          resolve_run_config(full);
         } catch (const ConfigError& error) {
           throw ConfigError(std::string(error.what()) + " (variants[" + std::to_string(v) + "]" +
-                            (point.empty() ? std::string() : ", " + flatten(point)) + ")");
+                            (point.empty() ? std::string() : ", " + describe_params(point)) + ")");
         }
-        episode.key = episode.params.dump();
-        experiment.episodes.push_back(std::move(episode));
       }
+      cell.params.dump();  // a string that is not UTF-8 cannot be in a key: refused here, not mid-sweep
+      experiment.cells.push_back(std::move(cell));
     }
   }
   for (const auto& [key, value] : base.items()) {
@@ -243,68 +226,101 @@ Experiment load_experiment_file(const std::string& path) {
   return load_experiment(read_text(path, "config"));
 }
 
-std::vector<json> read_results(const std::string& results_path) {
-  std::vector<json> rows;
-  std::ifstream in(results_path, std::ios::binary);
-  if (!in) return rows;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  size_t start = 0;
-  while (start < text.size()) {
-    const size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // a torn last line: dropped
-    try {
-      rows.push_back(json::parse(text.substr(start, end - start)));
-    } catch (const json::exception&) {
-      // Only whole lines are ever written; a line that does not parse is not ours.
-      throw ConfigError("results: line " + std::to_string(rows.size() + 1) + " of '" + results_path +
-                        "' is not a JSON row");
-    }
-    start = end + 1;
-  }
-  return rows;
+Episode Experiment::episode(size_t index) const {
+  const ExperimentCell& cell = cells.at(index / static_cast<size_t>(seed_count));
+  Episode e;
+  e.params = cell.params;
+  e.params["seed"] = first_seed + static_cast<long long>(index % static_cast<size_t>(seed_count));
+  e.key = e.params.dump();
+  json full = cell.config;
+  full["seed"] = e.params["seed"];
+  e.spec = resolve_run_config(full);
+  return e;
 }
+
+std::string Experiment::key(size_t index) const {
+  json params = cells.at(index / static_cast<size_t>(seed_count)).params;
+  params["seed"] = first_seed + static_cast<long long>(index % static_cast<size_t>(seed_count));
+  return params.dump();
+}
+
+bool in_shard(size_t index, int shard_index, int shard_count) {
+  return static_cast<int>(index % static_cast<size_t>(shard_count)) == shard_index - 1;
+}
+
+std::vector<json> read_results(const std::string& results_path) { return read_results_file(results_path).rows; }
+
+namespace {
+
+// The folder to write into: made when missing; refused when it is a file.
+void make_folder(const fs::path& dir) {
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw ConfigError("out: '" + dir.string() + "' is a file, not a folder");
+  }
+  fs::create_directories(dir, error);
+  if (error) throw OutputError("out: cannot create the folder '" + dir.string() + "': " + error.message());
+}
+
+}  // namespace
 
 int run_sweep(const Experiment& experiment, const std::string& out_dir, const SweepOptions& options) {
   const fs::path dir(out_dir);
-  fs::create_directories(dir);
+  make_folder(dir);
+  FolderLock lock(dir, "out", std::cerr);
   const fs::path config_path = dir / "config.yaml";
   if (fs::exists(config_path)) {
     if (read_text(config_path.string(), "out") != experiment.config_text) {
       throw ConfigError("out: '" + out_dir + "' holds the results of another experiment config");
     }
   } else {
-    write_text(config_path, experiment.config_text);
+    write_file_atomically(config_path, experiment.config_text, "out");
   }
-  write_text(dir / "meta.json",
-             json{{"git_commit", build_commit()},
-                  {"hipbot_version", build_version()},
-                  {"machine", json::parse(machine_description())},
-                  {"experiment", experiment.name},
-                  {"episodes", experiment.episodes.size()}}
-                 .dump(2) + "\n");
+  json meta = read_folder_meta(dir, "out");
+  const std::string shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
+  if (meta.contains("shard") && meta.at("shard") != shard) {
+    throw ConfigError("out: '" + out_dir + "' holds shard " + meta.at("shard").get<std::string>() + ", not " + shard);
+  }
 
-  // Resume: keep whole rows, drop a torn tail, skip finished keys.
   const fs::path results_path = dir / "results.jsonl";
-  const std::vector<json> existing = read_results(results_path.string());
-  if (fs::exists(results_path)) {
-    std::uintmax_t whole = 0;
-    for (const json& row : existing) whole += row.dump().size() + 1;
-    if (fs::file_size(results_path) != whole) fs::resize_file(results_path, whole);
+  const ResultsFile existing = read_results_file(results_path);
+  for (const std::string& problem : existing.problems) std::cerr << problem << '\n';
+  std::set<std::string> other_commits;
+  for (const json& row : existing.rows) {
+    const std::string commit = row_commit(row, meta);
+    if (commit != build_commit()) other_commits.insert(commit);
   }
+  if (!other_commits.empty() && !options.allow_mixed_commits) {
+    throw ConfigError("out: '" + out_dir + "' holds rows made by commit " + *other_commits.begin() +
+                      "; this binary is commit " + build_commit() +
+                      " (--allow-mixed-commits adds rows anyway; the report then names both)");
+  }
+  const KeyedRows standing = rows_by_key(existing.rows);
   std::set<std::string> done;
-  for (const json& row : existing) done.insert(row.at("key").get<std::string>());
-  std::vector<const Episode*> todo;
-  for (size_t k = 0; k < experiment.episodes.size(); ++k) {
-    if (static_cast<int>(k % options.shard_count) != options.shard_index - 1) continue;
-    if (done.count(experiment.episodes[k].key) == 0) todo.push_back(&experiment.episodes[k]);
+  for (const json& row : standing.rows) {
+    if (!(options.retry_errors && row.at("status") == "error")) done.insert(row.at("key").get<std::string>());
+  }
+  std::vector<size_t> todo;
+  for (size_t k = 0; k < experiment.size(); ++k) {
+    if (in_shard(k, options.shard_index, options.shard_count) && done.count(experiment.key(k)) == 0) todo.push_back(k);
   }
 
-  const int fd = ::open(results_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  if (fd < 0) throw ConfigError("out: cannot open '" + results_path.string() + "'");
+  meta["experiment"] = experiment.name;
+  meta["episodes"] = experiment.size();
+  meta["shard"] = shard;
+  json entry = invocation_entry();
+  entry["jobs"] = options.jobs;
+  entry["retry_errors"] = options.retry_errors;
+  entry["episodes_to_run"] = todo.size();
+  meta["history"].push_back(entry);
+  const size_t entry_index = meta["history"].size() - 1;
+  write_file_atomically(dir / "meta.json", meta.dump(2) + "\n", "out");
+
+  RowAppender results(results_path, std::cerr);
   struct Worker {
     pid_t pid;
     int pipe_fd;
-    const Episode* episode;
+    size_t index;
     std::string output;
   };
   std::vector<Worker> workers;
@@ -326,6 +342,7 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
   progress();
   while (finished < todo.size()) {
     while (next < todo.size() && static_cast<int>(workers.size()) < options.jobs) {
+      const Episode episode = experiment.episode(todo[next]);
       int fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
       std::cout.flush();
@@ -334,7 +351,7 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
       if (pid < 0) throw std::runtime_error("fork failed");
       if (pid == 0) {  // the worker: one episode, its row on the pipe
         ::close(fds[0]);
-        const std::string line = episode_row(*todo[next]).dump();
+        const std::string line = episode_row(episode).dump();
         size_t written = 0;
         while (written < line.size()) {
           const ssize_t n = ::write(fds[1], line.data() + written, line.size() - written);
@@ -349,7 +366,9 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
     }
     std::vector<pollfd> polls;
     for (const Worker& w : workers) polls.push_back({w.pipe_fd, POLLIN, 0});
-    ::poll(polls.data(), polls.size(), -1);
+    // Wake at least every kLockRefreshS to renew the lock's lease during long episodes.
+    ::poll(polls.data(), polls.size(), static_cast<int>(kLockRefreshS * 1000));
+    lock.refresh();
     for (size_t k = 0; k < workers.size();) {
       Worker& w = workers[k];
       if (polls[k].revents == 0) {
@@ -366,128 +385,26 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
       ::close(w.pipe_fd);
       int status = 0;
       ::waitpid(w.pid, &status, 0);
-      json row;
-      bool parsed = false;
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        try {
-          row = json::parse(w.output);
-          parsed = true;
-        } catch (const json::exception&) {
-        }
+      json row = json::parse(w.output, nullptr, false);
+      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) || !row.is_object()) {
+        // A crashed episode is a row too; the sweep goes on (--retry-errors runs it again).
+        const Episode episode = experiment.episode(w.index);
+        row = json{{"key", episode.key}, {"params", episode.params}, {"status", "error"}};
+        row["message"] = WIFSIGNALED(status) ? "worker killed by signal " + std::to_string(WTERMSIG(status))
+                                             : "worker exited with code " + std::to_string(WEXITSTATUS(status));
       }
-      if (!parsed) {  // a crashed episode is a row too; the sweep goes on
-        row = json{{"key", w.episode->key}, {"params", w.episode->params}, {"status", "error"}};
-        row["message"] = WIFSIGNALED(status)
-                             ? "worker killed by signal " + std::to_string(WTERMSIG(status))
-                             : "worker exited with code " + std::to_string(WEXITSTATUS(status));
-      }
-      append_row(fd, row);
+      row["commit"] = build_commit();
+      results.append(row);
       ++finished;
       progress();
       polls.erase(polls.begin() + static_cast<long>(k));
       workers.erase(workers.begin() + static_cast<long>(k));
     }
   }
-  ::close(fd);
+  meta["history"][entry_index]["finished"] = utc_now();
+  meta["history"][entry_index]["episodes_run"] = todo.size();
+  write_file_atomically(dir / "meta.json", meta.dump(2) + "\n", "out");
   return static_cast<int>(todo.size());
-}
-
-void merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
-  if (shard_dirs.empty()) throw ConfigError("merge: no shard folders given");
-  const std::string config = read_text((fs::path(shard_dirs[0]) / "config.yaml").string(), "merge");
-  std::set<std::string> keys;
-  std::vector<json> rows;
-  for (const std::string& shard : shard_dirs) {
-    if (read_text((fs::path(shard) / "config.yaml").string(), "merge") != config) {
-      throw ConfigError("merge: '" + shard + "' holds another experiment config than '" + shard_dirs[0] + "'");
-    }
-    for (const json& row : read_results((fs::path(shard) / "results.jsonl").string())) {
-      if (keys.insert(row.at("key").get<std::string>()).second) rows.push_back(row);
-    }
-  }
-  fs::create_directories(out_dir);
-  write_text(fs::path(out_dir) / "config.yaml", config);
-  if (fs::exists(fs::path(shard_dirs[0]) / "meta.json")) {
-    fs::copy_file(fs::path(shard_dirs[0]) / "meta.json", fs::path(out_dir) / "meta.json",
-                  fs::copy_options::overwrite_existing);
-  }
-  std::string text;
-  for (const json& row : rows) text += row.dump() + "\n";
-  write_text(fs::path(out_dir) / "results.jsonl", text);
-}
-
-std::string report_markdown(const std::vector<json>& rows) {
-  struct Group {
-    std::string label;
-    int episodes = 0, failed = 0, success = 0, safe = 0;
-    std::string unit;  // the world's length unit
-    std::vector<double> d2g, steps, hz;
-  };
-  std::map<std::string, Group> groups;
-  std::vector<std::string> order;
-  for (const json& row : rows) {
-    json params = row.at("params");
-    params.erase("seed");
-    const std::string id = params.dump();
-    if (groups.count(id) == 0) {
-      order.push_back(id);
-      groups[id].label = flatten(params);
-    }
-    Group& g = groups[id];
-    ++g.episodes;
-    if (row.value("status", "") != "ok") {
-      ++g.failed;
-      continue;
-    }
-    const json& m = row.at("metrics");
-    g.success += m.at("success").get<bool>();
-    g.safe += m.at("safe").get<bool>();
-    g.d2g.push_back(m.at("d2g").get<double>());
-    if (const blending::World* world = blending::WorldRegistry::instance().find(m.value("env", ""))) {
-      g.unit = world->info().length_unit;
-    }
-    g.steps.push_back(m.at("steps").get<double>());
-    // A fixed blend never plans: rows of older versions gave it a "rate" of the loop alone.
-    const blending::BlenderType* blender = blending::BlenderRegistry::instance().find(m.value("method", ""));
-    const bool plans = blender == nullptr || blender->info().plans;
-    if (plans && m.contains("planning_hz") && m.at("planning_hz").is_number() && m.at("planning_hz").get<double>() > 0) {
-      g.hz.push_back(m.at("planning_hz").get<double>());
-    }
-  }
-  auto mean_std = [](const std::vector<double>& x, const std::string& format = "%.1f +- %.1f") {
-    if (x.empty()) return std::string("-");
-    double mean = 0.0;
-    for (double v : x) mean += v;
-    mean /= x.size();
-    double var = 0.0;
-    for (double v : x) var += (v - mean) * (v - mean);
-    const double sd = x.size() > 1 ? std::sqrt(var / (x.size() - 1)) : 0.0;
-    char text[64];
-    std::snprintf(text, sizeof text, format.c_str(), mean, sd);
-    return std::string(text);
-  };
-  std::ostringstream out;
-  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G | TS [steps] | planning [Hz] | failed |\n"
-      << "|---|---|---|---|---|---|---|---|\n";
-  for (const std::string& id : order) {
-    const Group& g = groups.at(id);
-    const int ok = g.episodes - g.failed;
-    char suc[16] = "-", safe[16] = "-", hz[32] = "-";
-    if (ok > 0) {
-      std::snprintf(suc, sizeof suc, "%.0f", 100.0 * g.success / ok);
-      std::snprintf(safe, sizeof safe, "%.0f", 100.0 * g.safe / ok);
-    }
-    if (!g.hz.empty()) {
-      double mean = 0.0;
-      for (double v : g.hz) mean += v;
-      std::snprintf(hz, sizeof hz, "%.0f", mean / g.hz.size());
-    }
-    out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
-        << mean_std(g.d2g, (g.unit == "m" ? "%.3f +- %.3f " : "%.1f +- %.1f ") + g.unit) << " | " << mean_std(g.steps) << " | " << hz << " | " << g.failed << " |\n";
-  }
-  out << "\nSUC and SAFE over the episodes that ran; D2G and TS: mean +- sample standard deviation; "
-         "planning: mean rate over episodes that planned.\n";
-  return out.str();
 }
 
 }  // namespace hipbot::experiments

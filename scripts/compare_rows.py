@@ -5,8 +5,10 @@ Episodes are matched by the metrics fields that name a cell (world, method, seed
 solver, obstacle count, dynamic, agents' combination), which both layouts of the run config
 write, so rows match whatever the keys of their params were. Every field present in both rows is
 compared except the timings; fields only one side writes are listed, not compared."""
-import json
+import os
 import sys
+
+from results_rows import standing_rows
 
 TIMINGS = {"latency_mean_ms", "latency_p95_ms", "planning_hz"}
 
@@ -18,15 +20,13 @@ def cell(m):
 
 def load(path):
     rows = {}
-    with open(path) as f:
-        for line in f:
-            row = json.loads(line)
-            if row.get("status") != "ok":
-                continue
-            key = cell(row["metrics"])
-            if key in rows:
-                sys.exit(f"{path}: two episodes of the cell {key}")
-            rows[key] = row["metrics"]
+    for row in standing_rows(os.path.dirname(path) or "."):
+        if row.get("status") != "ok":
+            continue
+        key = cell(row["metrics"])
+        if key in rows:
+            sys.exit(f"{path}: two episodes of the cell {key}")
+        rows[key] = row["metrics"]
     return rows
 
 

@@ -34,6 +34,8 @@ import yaml  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULTS = os.path.join(HERE, "..", "experiments", "configs", "run_defaults.yaml")
 
+from results_rows import standing_rows  # noqa: E402
+
 
 def dotted(mapping, key):
     node = mapping
@@ -51,15 +53,7 @@ class Sweep:
             self.config = yaml.safe_load(f)
         with open(DEFAULTS) as f:
             self.defaults = yaml.safe_load(f)
-        self.rows = []
-        with open(os.path.join(folder, "results.jsonl")) as f:
-            for line in f:
-                try:
-                    row = json.loads(line)
-                except json.JSONDecodeError:
-                    continue  # a torn last line
-                if row.get("status") == "ok":
-                    self.rows.append(row)
+        self.rows = [row for row in standing_rows(folder) if row.get("status") == "ok"]
 
     def value(self, row, key):
         for source in (row["params"], self.config.get("base") or {}, row["metrics"], self.defaults):
@@ -213,7 +207,8 @@ def horizon(sweep, out):
 def rates(sweep, out):
     groups = defaultdict(list)
     for row in sweep.rows:
-        if row["metrics"]["planning_hz"] > 0 and row["metrics"]["method"] != "rmpflow":
+        # A blender that does not plan (rmpflow) has no planning rate in its rows.
+        if row["metrics"].get("planning_hz", 0) > 0:
             groups[f"{row['metrics']['env']} {short_setup(sweep.setup(row))}"].append(row["metrics"]["planning_hz"])
     labels = sorted(groups)
     means = [sum(groups[k]) / len(groups[k]) for k in labels]

@@ -14,18 +14,13 @@ import statistics
 
 import yaml
 
+from results_rows import history, standing_rows
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def load_rows(folder):
-    rows = []
-    with open(os.path.join(folder, "results.jsonl")) as f:
-        for line in f:
-            if line.endswith("\n"):
-                rows.append(json.loads(line))
-    with open(os.path.join(folder, "meta.json")) as f:
-        meta = json.load(f)
-    return rows, meta
+    return standing_rows(folder), history(folder)
 
 
 def ours(rows, env, method, horizon, asynchronous):
@@ -91,10 +86,12 @@ def main():
                                        (args.table2, "table2_dynamic", "Table 2 (dynamic, 10 px/s)", "table2_dynamic")):
         if not folder or not os.path.exists(os.path.join(folder, "results.jsonl")):
             continue
-        rows, meta = load_rows(folder)
+        rows, runs = load_rows(folder)
+        commits = ", ".join(sorted({str(r.get("commit")) for r in runs if r.get("commit")})) or "unknown"
+        cpu = (runs[-1].get("machine") or {}).get("cpu", "unknown CPU") if runs else "unknown CPU"
         lines += [f"Made with `build/experiments/hipbot experiment experiments/configs/{config}.yaml "
-                  f"--out {folder}` (any `--jobs`: the deterministic columns do not depend on it) at commit `{meta.get('git_commit')}` on "
-                  f"{meta.get('machine', {}).get('cpu', 'unknown CPU')}.", ""]
+                  f"--out {folder}` (any `--jobs`: the deterministic columns do not depend on it) at commit `{commits}` on "
+                  f"{cpu}.", ""]
         lines += table(paper[key], rows, title) + [""]
     with open(args.out, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -27,6 +27,7 @@ hipbot_test(experiments_test
   experiments/solver_comparison_test.cc
   experiments/run_config_test.cc
   experiments/sweep_test.cc
+  experiments/results_store_test.cc
   experiments/episode_run_test.cc
 )
 target_compile_definitions(experiments_test PRIVATE HIPBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -88,6 +89,20 @@ set_tests_properties(cli_version_names_the_built_commit PROPERTIES PASS_REGULAR_
 add_test(NAME version_stamp_follows_commits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/version/version_stamp_test.sh ${PROJECT_SOURCE_DIR}/cmake/HipbotVersion.cmake)
 set_tests_properties(version_stamp_follows_commits PROPERTIES PASS_REGULAR_EXPRESSION "follows commits: ok")
+add_test(NAME cli_results_folder_and_write_failures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/store/cli_store_test.sh ${HIPBOT_CLI} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_results_folder_and_write_failures PROPERTIES PASS_REGULAR_EXPRESSION "cli store: ok" TIMEOUT 300)
+# kill -9 at random times, 20 trials (5 in the slower sanitizer build); the seed is printed.
+if(HIPBOT_SANITIZE)
+  set(_fault_trials 5)
+else()
+  set(_fault_trials 20)
+endif()
+add_test(NAME results_folder_survives_kills
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/store/fault_injection.py ${HIPBOT_CLI}
+                 ${PROJECT_SOURCE_DIR}/experiments/configs/quick.yaml ${_fault_trials})
+set_tests_properties(results_folder_survives_kills PROPERTIES PASS_REGULAR_EXPRESSION "fault injection: ok"
+                     TIMEOUT 300 RUN_SERIAL TRUE)
 add_test(NAME cli_worlds_listing COMMAND ${HIPBOT_CLI} worlds --json)
 set_tests_properties(cli_worlds_listing PROPERTIES
   PASS_REGULAR_EXPRESSION "\"length_unit\":\"m\",\"name\":\"corridor\"")

@@ -10,12 +10,21 @@
 namespace hipbot::cli {
 
 Command add_compare_command(CLI::App& app) {
-  auto seed = std::make_shared<std::uint64_t>(7);
+  struct Options {
+    std::uint64_t seed = 7;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
   auto* compare = app.add_subcommand("compare", "Every solver on a fixed set of seeded problems");
-  compare->add_option("--seed", *seed, "seed of the random problems");
-  return {compare, [seed] {
-            experiments::print_comparison(experiments::run_comparison(experiments::default_comparison_cases(*seed)),
-                                          std::cout);
+  compare->add_option("--seed", o->seed, "seed of the random problems");
+  compare->add_flag("--json", o->json, "one JSON array of rows instead of the table");
+  return {compare, [o] {
+            const auto rows = experiments::run_comparison(experiments::default_comparison_cases(o->seed));
+            if (o->json) {
+              std::cout << experiments::comparison_json(rows).dump() << '\n';
+            } else {
+              experiments::print_comparison(rows, std::cout);
+            }
             return 0;
           }};
 }

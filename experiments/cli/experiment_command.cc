@@ -14,18 +14,23 @@ Command add_experiment_command(CLI::App& app) {
   struct Options {
     std::string file, out, shard = "1/1";
     int jobs = 1;
-    bool validate_only = false;
+    bool validate_only = false, retry_errors = false, allow_mixed_commits = false;
   };
   auto o = std::make_shared<Options>();
   auto* experiment = app.add_subcommand("experiment", "Run an experiment sweep (README)");
   experiment->add_option("config", o->file, "experiment YAML")->required();
-  experiment->add_option("--out", o->out, "output folder (resumes what it holds)")->required();
+  auto* out = experiment->add_option("--out", o->out, "output folder (resumes what it holds)");
   experiment->add_option("--jobs", o->jobs, "worker processes")->check(CLI::Range(1, 256));
   experiment->add_option("--shard", o->shard, "i/N: run the i-th of N disjoint slices");
   experiment->add_flag("--validate-only", o->validate_only, "check the file and count its episodes, run none");
-  return {experiment, [o] {
+  experiment->add_flag("--retry-errors", o->retry_errors, "run again the episodes whose row is an error");
+  experiment->add_flag("--allow-mixed-commits", o->allow_mixed_commits,
+                       "add rows to a folder that holds rows of another commit");
+  return {experiment, [o, out] {
             experiments::SweepOptions options;
             options.jobs = o->jobs;
+            options.retry_errors = o->retry_errors;
+            options.allow_mixed_commits = o->allow_mixed_commits;
             int consumed = 0;  // the whole text must be i/N: "1/3abc" is refused
             if (std::sscanf(o->shard.c_str(), "%d/%d%n", &options.shard_index, &options.shard_count, &consumed) != 2 ||
                 consumed != static_cast<int>(o->shard.size()) || options.shard_count < 1 || options.shard_index < 1 ||
@@ -33,14 +38,18 @@ Command add_experiment_command(CLI::App& app) {
               std::cerr << "shard: must be i/N with 1 <= i <= N (got '" << o->shard << "')\n";
               return 2;
             }
+            if (!o->validate_only && out->count() == 0) {
+              std::cerr << "out: --out DIR is required to run the sweep (--validate-only needs none)\n";
+              return 2;
+            }
             try {
               const auto sweep = experiments::load_experiment_file(o->file);
               if (o->validate_only) {
-                std::cout << o->file << ": valid, " << sweep.episodes.size() << " episodes\n";
+                std::cout << o->file << ": valid, " << sweep.size() << " episodes\n";
                 return 0;
               }
               const int ran = experiments::run_sweep(sweep, o->out, options);
-              std::cerr << sweep.episodes.size() << " episodes in the experiment, " << ran << " run now; results in "
+              std::cerr << sweep.size() << " episodes in the experiment, " << ran << " run now; results in "
                         << o->out << "/results.jsonl\n";
               return 0;
             } catch (const experiments::ConfigError& error) {

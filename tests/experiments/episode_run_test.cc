@@ -1,6 +1,8 @@
 // `hipbot run`'s episode entry point refuses what it cannot run, naming the field or the cause.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <stdexcept>
 #include <string>
 
@@ -36,7 +38,9 @@ TEST(EpisodeRun, AnUnwritableTrajectoryNamesTheField) {
     SCOPED_TRACE(env);
     RunSpec spec = resolve_run_config({{"env", env}, {"method", "rmpflow"}, {env, {{"max_steps", 3}}}});
     spec.trajectory_csv = "/nonexistent-folder/trajectory.csv";
-    EXPECT_EQ(message_of(spec), "trajectory: cannot write '/nonexistent-folder/trajectory.csv'");
+    EXPECT_EQ(message_of(spec).rfind("trajectory: cannot write '/nonexistent-folder/trajectory.csv': ", 0), 0u)
+        << message_of(spec);
+    EXPECT_FALSE(std::filesystem::exists("/nonexistent-folder"));
   }
 }
 

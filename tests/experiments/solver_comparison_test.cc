@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "solvers/random_problems.h"
 #include "experiments/agreement.h"
 #include "experiments/run_spec.h"
 #include "blending/ot_blender.h"
@@ -100,6 +101,20 @@ TEST(Agreement, AnUnreadableLineIsNamed) {
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("solvers: ", 0), 0u) << error.what();
   }
+  // Nothing to agree on is an error, not an empty table.
+  auto refusal = [](const std::vector<SolveRequest>& problems, const std::vector<std::string>& names) {
+    try {
+      agree(problems, names);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal({}, {}), "file: no problems in the input");
+  SolveRequest balanced;
+  balanced.problem = solvers::random_uniform_problem(3, 3, 0.1, solvers::kInf, 1);
+  EXPECT_EQ(refusal({balanced}, {"sinkhorn_unbalanced"}).rfind("solvers: none of the chosen solvers accepts", 0), 0u);
+  EXPECT_EQ(refusal({balanced}, {"sinkhorn_balanced"}), "accepted");
 }
 
 TEST(Agreement, RecordingNeedsTheHipbotMethod) {

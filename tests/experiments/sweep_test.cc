@@ -8,11 +8,13 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <thread>
 
 #include "experiments/run_spec.h"
+#include "experiments/results_folder.h"
 #include "experiments/sweep.h"
 
 namespace hipbot::experiments {
@@ -57,16 +59,20 @@ SweepOptions quiet(int jobs = 1) {
 
 TEST(Sweep, ExpandsVariantsGridAndSeeds) {
   const Experiment e = load_experiment(kSmall);
-  ASSERT_EQ(e.episodes.size(), 2u * 2u * 6u);
+  ASSERT_EQ(e.size(), 2u * 2u * 6u);
   std::set<std::string> keys;
-  for (const Episode& episode : e.episodes) keys.insert(episode.key);
-  EXPECT_EQ(keys.size(), e.episodes.size());
-  const Episode& first = e.episodes.front();
+  for (size_t k = 0; k < e.size(); ++k) {
+    keys.insert(e.key(k));
+    EXPECT_EQ(e.episode(k).key, e.key(k));
+  }
+  EXPECT_EQ(keys.size(), e.size());
+  const Episode first = e.episode(0);
   EXPECT_EQ(first.params.at("seed"), 3);
+  EXPECT_EQ(first.key, R"({"env":"box","method":"rmpflow","seed":3})") << "keys of older folders stay valid";
   EXPECT_EQ(first.spec.world_section().at("world").at("max_steps"), 150);
   EXPECT_EQ(first.spec.method, "rmpflow");
-  EXPECT_EQ(e.episodes[6].spec.env, "maze");
-  EXPECT_EQ(e.episodes.back().spec.horizon, 10);
+  EXPECT_EQ(e.episode(6).spec.env, "maze");
+  EXPECT_EQ(e.episode(e.size() - 1).spec.horizon, 10);
 }
 
 TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
@@ -124,11 +130,11 @@ TEST(Sweep, ResumesAfterSigkillWithTheSameRows) {
   ::waitpid(child, nullptr, 0);
   const size_t before = read_results((killed / "results.jsonl").string()).size();
   EXPECT_GE(before, 5u);
-  EXPECT_LT(before, e.episodes.size()) << "killed too late to test resuming";
+  EXPECT_LT(before, e.size()) << "killed too late to test resuming";
   // A torn line as a crash in the middle of a write would leave it.
   std::ofstream(killed / "results.jsonl", std::ios::app) << R"({"key": "half a ro)";
   const int ran = run_sweep(e, killed.string(), quiet(2));
-  EXPECT_EQ(static_cast<size_t>(ran), e.episodes.size() - before);
+  EXPECT_EQ(static_cast<size_t>(ran), e.size() - before);
   EXPECT_EQ(deterministic_rows(killed), deterministic_rows(reference));
   EXPECT_EQ(run_sweep(e, killed.string(), quiet(2)), 0) << "nothing left to run";
   fs::remove_all(reference);
@@ -148,7 +154,7 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
     run_sweep(e, shard.string(), options);
     shards.push_back(shard.string());
   }
-  merge_sweeps(shards, merged.string());
+  merge_sweeps(shards, merged.string(), std::cerr);
   EXPECT_EQ(deterministic_rows(merged), deterministic_rows(whole));
   // Another experiment's folder is refused, by run and by merge.
   const Experiment other = load_experiment(std::string(kSmall) + "# changed\n");
@@ -156,7 +162,7 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSweep) {
   const fs::path foreign = fresh_dir("foreign");
   run_sweep(load_experiment("variants: [{method: rmpflow}]\nbase: {box: {world: {max_steps: 5}}}\n"),
             foreign.string(), quiet());
-  EXPECT_THROW(merge_sweeps({shards[0], foreign.string()}, merged.string()), ConfigError);
+  EXPECT_THROW(merge_sweeps({shards[0], foreign.string()}, fresh_dir("merged2").string(), std::cerr), ConfigError);
   for (const auto& dir : {whole, merged, foreign}) fs::remove_all(dir);
   for (const auto& dir : shards) fs::remove_all(dir);
 }
