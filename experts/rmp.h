@@ -54,6 +54,21 @@ struct ConfigRmp {
   }
 };
 
+// One agent's product of experts (paper eq. poe): sum_i beta_i (f_i, M_i) over the experts
+// i < experts, skipping those at temperature 0 (they are not even evaluated). `expert_rmp(i)`
+// returns expert i's configuration-space RMP.
+template <typename ExpertRmp>
+ConfigRmp blend_experts(const Eigen::Ref<const Eigen::VectorXd>& beta, int experts, int dof, ExpertRmp&& expert_rmp) {
+  ConfigRmp blended(dof);
+  for (int i = 0; i < experts; ++i) {
+    if (beta[i] == 0.0) continue;
+    const ConfigRmp rmp = expert_rmp(i);
+    blended.f += beta[i] * rmp.f;
+    blended.M += beta[i] * rmp.M;
+  }
+  return blended;
+}
+
 // Adds beta * pullback of `rmp` through `task` to `into`.
 void add_pullback(const TaskState& task, const TaskRmp& rmp, double beta, ConfigRmp& into);
 

@@ -1,4 +1,5 @@
-// Planning-step benchmarks, one thread: the planar maze (20 obstacles: 24 experts) and the Panda.
+// Planning-step benchmarks: the planar maze (20 obstacles: 24 experts), the Panda and MEMA, one
+// thread unless the name says Threads2.
 #include <benchmark/benchmark.h>
 
 #include "blending/blender_registry.h"
@@ -44,7 +45,7 @@ BENCHMARK(BM_HipbiPlanMaze20)->Unit(benchmark::kMillisecond);
 // The Panda box-to-box world with 3 constant-velocity obstacles, the 8 + 4 experts, one thread.
 // HiPBOT: the cost matrix at h = 10 (12 rollouts), then the UOT plan (issue target >= 500 Hz;
 // paper 6.4 Hz). HiPBI: CEM, 30 x 3 blended rollouts at h = 50 (paper 3.5 s per plan).
-void panda_plan(benchmark::State& state, const char* method, int horizon) {
+void panda_plan(benchmark::State& state, const char* method, int horizon, int threads = 1) {
   envs::PandaWorldConfig config;
   config.obstacles = 3;
   config.motion = envs::ObstacleMotion::kConstantVelocity;
@@ -52,6 +53,7 @@ void panda_plan(benchmark::State& state, const char* method, int horizon) {
   const envs::PandaExpertBank bank;
   envs::PandaCostParams cost;
   cost.horizon = horizon;
+  cost.threads = threads;
   const envs::PandaRolloutEvaluator evaluator(bank, cost);
   plan_repeatedly(state, method, envs::PandaPlanningProblem(evaluator, world));
 }
@@ -62,15 +64,24 @@ BENCHMARK(BM_HipbotPlanPanda3)->Unit(benchmark::kMillisecond);
 void BM_HipbiPlanPanda3(benchmark::State& state) { panda_plan(state, "hipbi", 50); }
 BENCHMARK(BM_HipbiPlanPanda3)->Unit(benchmark::kMillisecond);
 
+// The same rollouts on two threads (panda.cost.threads: 2); wall time per plan.
+void BM_HipbotPlanPanda3Threads2(benchmark::State& state) { panda_plan(state, "hipbot", 10, 2); }
+BENCHMARK(BM_HipbotPlanPanda3Threads2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The MEMA world: the 12 x 2 cost matrix (24 rollouts of h = 10, each stepping both agents'
 // blends) and the UOT plan on it.
-void BM_HipbotPlanMema(benchmark::State& state) {
+void mema_plan(benchmark::State& state, int threads) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
   const envs::MemaExpertBank bank;
-  const envs::MemaRolloutEvaluator evaluator(bank, {});
+  envs::MemaCostParams cost;
+  cost.threads = threads;
+  const envs::MemaRolloutEvaluator evaluator(bank, cost);
   plan_repeatedly(state, "hipbot", envs::MemaPlanningProblem(evaluator, world));
 }
+void BM_HipbotPlanMema(benchmark::State& state) { mema_plan(state, 1); }
 BENCHMARK(BM_HipbotPlanMema)->Unit(benchmark::kMillisecond);
+void BM_HipbotPlanMemaThreads2(benchmark::State& state) { mema_plan(state, 2); }
+BENCHMARK(BM_HipbotPlanMemaThreads2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -129,14 +129,9 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const DualArmKinematics& ki
 ConfigRmp MemaExpertBank::agent_rmp(const Eigen::Ref<const Eigen::VectorXd>& beta, int arm, const DualArmKinematics& kinematics,
                                     const DualArmVector& q, const DualArmVector& qd,
                                     const MemaScene& scene) const {
-  ConfigRmp total(kDof);
-  for (int i = 0; i < kMemaExperts; ++i) {
-    if (beta[i] == 0.0) continue;
-    const ConfigRmp rmp = expert_rmp(i, arm, kinematics, q, qd, scene);
-    total.f += beta[i] * rmp.f;
-    total.M += beta[i] * rmp.M;
-  }
-  return total;
+  return experts::blend_experts(beta, kMemaExperts, kDof, [&](int i) {
+    return expert_rmp(i, arm, kinematics, q, qd, scene);
+  });
 }
 
 DualArmVector MemaExpertBank::action(const Eigen::MatrixXd& beta, const DualArmKinematics& kinematics,

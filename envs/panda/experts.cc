@@ -110,13 +110,9 @@ PandaScene scene_of(const PandaWorld& world) {
 PandaVector PandaExpertBank::action(const Eigen::Ref<const Eigen::VectorXd>& beta, const PandaKinematics& kinematics,
                                     const PandaVector& q, const PandaVector& qd, const PandaScene& scene,
                                     experts::ResolveReport* report) const {
-  ConfigRmp blended(kDof);
-  for (int i = 0; i < kPandaExperts; ++i) {
-    if (beta[i] == 0.0) continue;
-    const ConfigRmp rmp = expert_rmp(i, kinematics, q, qd, scene);
-    blended.f += beta[i] * rmp.f;
-    blended.M += beta[i] * rmp.M;
-  }
+  const ConfigRmp blended = experts::blend_experts(beta, kPandaExperts, kDof, [&](int i) {
+    return expert_rmp(i, kinematics, q, qd, scene);
+  });
   return experts::resolve(blended, 1e-9, report);
 }
 

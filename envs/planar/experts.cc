@@ -87,14 +87,9 @@ Vec2 PlanarExpertBank::action(const Eigen::Ref<const Eigen::VectorXd>& beta, con
                                     const Vec2& qdot, const Vec2& goal,
                                     const std::vector<PlanarObstacle>& obstacles,
                                     double robot_radius, experts::ResolveReport* report) const {
-  ConfigRmp blended(2);
-  const int n = experts(static_cast<int>(obstacles.size()));
-  for (int i = 0; i < n; ++i) {
-    if (beta[i] == 0.0) continue;
-    const ConfigRmp rmp = expert_rmp(i, q, qdot, goal, obstacles, robot_radius);
-    blended.f += beta[i] * rmp.f;
-    blended.M += beta[i] * rmp.M;
-  }
+  const ConfigRmp blended = experts::blend_experts(beta, experts(static_cast<int>(obstacles.size())), 2, [&](int i) {
+    return expert_rmp(i, q, qdot, goal, obstacles, robot_radius);
+  });
   const ConfigVector a = experts::resolve(blended, params_.resolve_cutoff, report);
   return Vec2(a[0], a[1]) * params_.length_unit;
 }

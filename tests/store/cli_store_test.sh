@@ -59,6 +59,13 @@ grep -q "valid, 1000000 episodes" "$work/out" || { echo "FAIL: validate-only of 
 } >"$work/bomb.yaml"
 expect 2 "expands to more than 1000000 values" -- "$hipbot" experiment "$work/bomb.yaml" --validate-only
 
+# A line that is not a row is listed by the report and left in place.
+cp -r "$work/done" "$work/odd" && rm -f "$work/odd/lock" && printf '{}\r\n\n' >>"$work/odd/results.jsonl"
+cp "$work/odd/results.jsonl" "$work/odd.before"
+"$hipbot" report "$work/odd" >"$work/out" 2>&1 && grep -q "results.jsonl line 7: not a row" "$work/out" \
+  || { echo "FAIL: report of a folder with a line that is not a row: $(head -c 300 "$work/out")"; failures=$((failures + 1)); }
+same "$work/odd.before" "$work/odd/results.jsonl" "a results file that report read"
+
 # --- reports for pandas ----------------------------------------------------------------------
 "$hipbot" report "$work/done" --json >"$work/report.json" 2>/dev/null
 /usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["held"]==6 and r["expected"]==6 and r["complete"], r' "$work/report.json" \
@@ -106,6 +113,20 @@ expect 1 "^report: cannot write '$work/done/report.md'" -- prlimit --fsize=100 "
 # Nothing anywhere left a temporary file behind.
 leftovers="$(find "$work" -name '.*.tmp.*')"
 [ -n "$leftovers" ] && { echo "FAIL: temporary files left: $leftovers"; failures=$((failures + 1)); }
+
+# A full disk, where this machine lets us mount a small tmpfs (root with CAP_SYS_ADMIN).
+mkdir -p "$work/small"
+if mount -t tmpfs -o size=8k tmpfs "$work/small" 2>/dev/null; then
+  expect 1 "cannot write .*No space left on device" -- "$hipbot" experiment "$work/tiny.yaml" --out "$work/small/sweep"
+  if [ -e "$work/small/sweep/results.jsonl" ]; then
+    /usr/bin/python3 -c 'import json,sys; [json.loads(l) for l in open(sys.argv[1]).read().splitlines()]' "$work/small/sweep/results.jsonl" \
+      || { echo "FAIL: a torn row on a full disk"; failures=$((failures + 1)); }
+  fi
+  umount "$work/small"
+  echo "tmpfs full-disk test: ran"
+else
+  echo "tmpfs full-disk test: not allowed on this machine (the prlimit tests above cover the same paths)"
+fi
 
 # --- a second writer, a reader beside it, a dead writer's lock -----------------------------------
 printf 'name: slow\nbase: {box: {world: {max_steps: 300}}}\nvariants: [{method: hipbi}]\nseeds: {first: 0, count: 40}\n' >"$work/slow.yaml"
