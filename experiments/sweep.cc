@@ -349,9 +349,15 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
       std::cerr.flush();
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("fork failed");
-      if (pid == 0) {  // the worker: one episode, its row on the pipe
+      if (pid == 0) {  // the worker: one episode, its row on the pipe; it never returns, so that
+                       // nothing of the parent's (the folder's lock above all) is destroyed twice
         ::close(fds[0]);
-        const std::string line = episode_row(episode).dump();
+        std::string line;
+        try {
+          line = episode_row(episode).dump();
+        } catch (...) {
+          ::_exit(4);
+        }
         size_t written = 0;
         while (written < line.size()) {
           const ssize_t n = ::write(fds[1], line.data() + written, line.size() - written);
