@@ -79,10 +79,13 @@ head -3 "$work/done/report.md" | grep -q "^6 of 6 episodes; commits: " || { echo
 
 # --- write failures: exit 1, the file named, nothing truncated --------------------------------
 expect 1 "^stdout: write failed" -- sh -c "\"$hipbot\" solvers >/dev/full"
-# results.jsonl: a limit that stops the sweep part way leaves only whole rows.
+# results.jsonl: a limit that stops the sweep part way leaves only whole rows. Forty short
+# episodes make about 16 kB of rows (the size varies with the build); 6 kB stops it part way and
+# leaves room for meta.json.
+sed -e 's/count: 3/count: 20/' "$work/tiny.yaml" >"$work/forty.yaml"
 mkdir -p "$work/limited"
 expect 1 "^results: cannot write '$work/limited/results.jsonl': .*the row was not kept" -- \
-  prlimit --fsize=2500 "$hipbot" experiment "$work/tiny.yaml" --out "$work/limited"
+  prlimit --fsize=6000 "$hipbot" experiment "$work/forty.yaml" --out "$work/limited"
 /usr/bin/python3 - "$work/limited/results.jsonl" <<'EOF' || { echo "FAIL: a torn row after the size limit"; failures=$((failures + 1)); }
 import json, sys
 text = open(sys.argv[1]).read()
@@ -91,12 +94,12 @@ for line in text.splitlines():
     json.loads(line)
 EOF
 # ... and a resume without the limit completes it.
-"$hipbot" experiment "$work/tiny.yaml" --out "$work/limited" 2>/dev/null
-[ "$("$hipbot" report "$work/limited" --json 2>/dev/null | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["held"])')" = 6 ] \
+"$hipbot" experiment "$work/forty.yaml" --out "$work/limited" 2>/dev/null
+[ "$("$hipbot" report "$work/limited" --json 2>/dev/null | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["held"])')" = 40 ] \
   || { echo "FAIL: resume after the size limit"; failures=$((failures + 1)); }
 # meta.json: the old one stays when the new cannot be written.
 cp "$work/limited/meta.json" "$work/meta.before"
-expect 1 "^out: cannot write '$work/limited/meta.json'" -- prlimit --fsize=300 "$hipbot" experiment "$work/tiny.yaml" --out "$work/limited"
+expect 1 "^out: cannot write '$work/limited/meta.json'" -- prlimit --fsize=300 "$hipbot" experiment "$work/forty.yaml" --out "$work/limited"
 same "$work/meta.before" "$work/limited/meta.json" "meta.json after a failed write"
 # --trajectory and --record-costs: no file rather than a cut one.
 expect 1 "trajectory: cannot write '$work/t.csv'" -- prlimit --fsize=4000 "$hipbot" run --trajectory "$work/t.csv"
