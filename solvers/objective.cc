@@ -47,6 +47,29 @@ double plan_objective(const OtProblem& problem, const Eigen::MatrixXd& plan) {
                               plan.rowwise().sum(), plan.colwise().sum().transpose());
 }
 
+// Entries below DBL_MIN are left out of the residual (objective.h), but a zero where
+// stationarity puts the entry well inside the normal range is wrong, not underflowed: such an
+// entry counts with reg times how far the logarithm stationarity predicts for it,
+// -(C_ij + row_i + col_j) / reg, lies above kZeroCheckLog, the log of 2^52 DBL_MIN (~1e-292). The
+// margin keeps entries that a correct solver rounds into the subnormal range out of it. Rows whose
+// stationarity term is not finite (no normal mass, or no prior) are not judged.
+namespace {
+
+constexpr double kZeroCheckLog = -708.3964185322641 + 52.0 * 0.6931471805599453;
+
+double wrong_zeros(const Eigen::ArrayXd& p, const Eigen::ArrayXd& costs, const Eigen::ArrayXd& row_term,
+                   double col_term, double reg) {
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (p[i] >= std::numeric_limits<double>::min() || !std::isfinite(row_term[i])) continue;
+    const double predicted_log = -(costs[i] + row_term[i] + col_term) / reg;
+    if (predicted_log > kZeroCheckLog) worst = std::max(worst, reg * (predicted_log - kZeroCheckLog));
+  }
+  return worst;
+}
+
+}  // namespace
+
 PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& plan,
                              const Potentials* potentials) {
   const Eigen::MatrixXd& C = problem.C;
@@ -86,6 +109,9 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
           unbalanced ? problem.reg_m_b * std::log(c[j] / problem.b[j]) : -potentials->g[j];
       column = (C.col(j).array() + reg * column + row_term + col_term).abs();
       worst = std::max(worst, (p >= std::numeric_limits<double>::min()).select(column, 0.0).maxCoeff());
+      if (std::isfinite(col_term) && (p < std::numeric_limits<double>::min()).any()) {
+        worst = std::max(worst, wrong_zeros(p, C.col(j).array(), row_term, col_term, reg));
+      }
     }
   }
   eval.objective = objective_from_parts(problem, eval.transport_cost, entropy_term, r, c);

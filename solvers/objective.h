@@ -22,6 +22,9 @@ struct PlanEvaluation {
   //  - unbalanced: max over those P_ij of
   //      |C_ij + reg log P_ij + reg_m_a log(r_i / a_i) + reg_m_b log(c_j / b_j)| / reg,
   //    with r = P 1, c = P^T 1 (no potentials needed);
+  //  - both entropic classes: an entry below DBL_MIN where stationarity predicts one above
+  //    2^52 DBL_MIN (~1e-292) is a wrong zero and counts by how far its predicted log lies above
+  //    that (objective.cc); in rows and columns whose stationarity term is finite;
   //  - balanced entropic: max over those P_ij of |C_ij + reg log P_ij - f_i - g_j| / reg, from the
   //    result's potentials;
   //  - exact LP: max(dual infeasibility max_ij (f_i + g_j - C_ij)+, complementary slackness

@@ -29,7 +29,12 @@ std::string check_prior(const Eigen::VectorXd& w, std::string_view field,
              "); masses must be >= 0";
     }
   }
-  if (w.sum() <= 0.0) return str(field) + ": total mass is 0; at least one entry must be positive";
+  const double total = w.sum();
+  if (!std::isfinite(total)) {
+    return str(field) + ": total mass is not finite (the entries sum past " + number_text(total) +
+           "); rescale the masses";
+  }
+  if (total <= 0.0) return str(field) + ": total mass is 0; at least one entry must be positive";
   return {};
 }
 

@@ -133,30 +133,18 @@ class LogDomainScaling {
     const double k_b = unbalanced_ ? rho_b / (rho_b + eps) : 1.0;
     const double translation_scale = rho_a * rho_b / (rho_a + rho_b);
     const bool translate = unbalanced_ && settings_.translation_invariant;
+    if (!final_stage && iterations_ >= options_.max_iter) return true;  // no sweep left for it
+    // The stall diagnosis is about this stage's residual: an earlier stage had another eps.
+    best_residual_ = kInf;
+    best_residual_iteration_ = iterations_;
     bool t_current = false;  // t_ holds the column log-sums of the current (f, g) at this eps
     if (kernel_eps_inv_ != inv_eps) kernel_ready_ = false;  // K was built for another stage
 
     while (iterations_ < options_.max_iter) {
       row_log_sums(inv_eps);  // s_i = LSE_j((g_j - C_ij) / eps)
       if (t_current) {
-        const double residual = unbalanced_ ? optimality_residual(eps, inv_eps)
-                                            : marginal_residual(inv_eps);
-        if (!std::isfinite(residual)) {
-          result_.status = Status::kNumericalFailure;
-          result_.message = "numerical_failure: non-finite residual at sweep " +
-                            std::to_string(iterations_);
-          return false;
-        }
-        record(residual);
-        if (residual <= tol) {
-          if (!final_stage) return true;
-          result_.status = Status::kConverged;
-          char text[96];
-          std::snprintf(text, sizeof text, "converged: residual %.3g after %d sweeps", residual,
-                        iterations_);
-          result_.message = text;
-          return false;
-        }
+        const Verdict verdict = judge(eps, inv_eps, tol, final_stage);
+        if (verdict != Verdict::kContinue) return verdict == Verdict::kStageDone;
       }
       if (clock_.expired()) {
         result_.status = Status::kTimeLimit;
@@ -179,7 +167,31 @@ class LogDomainScaling {
       ++iterations_;
       if (use_kernel_) maintain_kernel(inv_eps);
     }
-    return true;
+    // Out of sweeps: judge the potentials that are returned (the loop judges each sweep at the
+    // start of the next one, which is not going to run).
+    if (!t_current) column_log_sums(inv_eps);
+    row_log_sums(inv_eps);
+    const Verdict verdict = judge(eps, inv_eps, tol, final_stage);
+    return verdict != Verdict::kFinished;
+  }
+
+  enum class Verdict { kContinue, kStageDone, kFinished };
+  // The stopping test on the current potentials (s_ and t_ up to date at eps).
+  Verdict judge(double eps, double inv_eps, double tol, bool final_stage) {
+    const double residual = unbalanced_ ? optimality_residual(eps, inv_eps) : marginal_residual(inv_eps);
+    if (!std::isfinite(residual)) {
+      result_.status = Status::kNumericalFailure;
+      result_.message = "numerical_failure: non-finite residual at sweep " + std::to_string(iterations_);
+      return Verdict::kFinished;
+    }
+    record(residual);
+    if (residual > tol) return Verdict::kContinue;
+    if (!final_stage) return Verdict::kStageDone;
+    result_.status = Status::kConverged;
+    char text[96];
+    std::snprintf(text, sizeof text, "converged: residual %.3g after %d sweeps", residual, iterations_);
+    result_.message = text;
+    return Verdict::kFinished;
   }
 
   // The kernel-domain path keeps K = exp((fa + ga - C) / eps) for potentials fa, ga absorbed at

@@ -3,7 +3,11 @@
 
 #include <cmath>
 
+#include <limits>
+
 #include "solvers/objective.h"
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -39,6 +43,43 @@ TEST(Objective, UnbalancedTermsByHand) {
   const double s00 = (1.0 + 0.5 * std::log(0.25) + 2.0 * std::log(0.75) + 4.0 * std::log(0.5)) / 0.5;
   ASSERT_TRUE(e.optimality_residual.has_value());
   EXPECT_NEAR(*e.optimality_residual, std::max(std::abs(s00), std::abs(s01)), 1e-13);
+}
+
+// A zero the optimality condition says is positive: the residual shows it, by how far above
+// 2^52 DBL_MIN its predicted logarithm lies; a zero that a correct solver's rounding leaves (an
+// entry predicted below that) does not count.
+TEST(Objective, AWrongZeroIsSeen) {
+  const OtProblem p = random_uniform_problem(4, 3, 0.1, 1.0, 11);
+  const OtResult solved = SolverRegistry::instance().solve("sinkhorn_unbalanced", p);
+  ASSERT_TRUE(solved.converged()) << solved.message;
+  Eigen::MatrixXd wrong = solved.plan;
+  const double lost = wrong(1, 2);
+  wrong(1, 2) = 0.0;
+  const PlanEvaluation e = evaluate_plan(p, wrong, nullptr);
+  ASSERT_TRUE(e.optimality_residual.has_value());
+  // Its row and column sums changed by `lost` only, so the prediction is close to log(lost).
+  const double floor_log = std::log(std::numeric_limits<double>::min()) + 52.0 * std::log(2.0);
+  EXPECT_GT(*e.optimality_residual, std::log(lost) - floor_log - 1.0);
+  // Entries of a correct plan that underflow are left alone: reg 1e-3 and costs spread over
+  // [0, 1] put most entries of each row far below DBL_MIN.
+  const OtProblem sharp = random_uniform_problem(30, 20, 1e-3, 1.0, 12);
+  const OtResult sharp_solved = SolverRegistry::instance().solve("sinkhorn_unbalanced", sharp);
+  ASSERT_TRUE(sharp_solved.converged()) << sharp_solved.message;
+  const Eigen::MatrixXd& P = sharp_solved.plan;
+  EXPECT_GT((P.array() == 0.0).count(), 100) << "the test needs underflowed entries";
+  // The residual over the normal entries alone, by hand: the zeros added nothing to it.
+  const Eigen::VectorXd r = P.rowwise().sum(), c = P.colwise().sum().transpose();
+  double by_hand = 0.0;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    for (Eigen::Index j = 0; j < P.cols(); ++j) {
+      if (P(i, j) < std::numeric_limits<double>::min()) continue;
+      by_hand = std::max(by_hand, std::abs(sharp.C(i, j) + sharp.reg * std::log(P(i, j)) +
+                                           sharp.reg_m_a * std::log(r[i] / sharp.a[i]) +
+                                           sharp.reg_m_b * std::log(c[j] / sharp.b[j])) /
+                                      sharp.reg);
+    }
+  }
+  EXPECT_NEAR(*sharp_solved.evaluation->optimality_residual, by_hand, 1e-12);
 }
 
 TEST(Objective, BalancedEntropicUsesPotentials) {

@@ -43,6 +43,8 @@ TEST(ProblemValidation, EveryBadInputNamesItsField) {
       {"negative mass", [](OtProblem& p, SolverOptions&) { p.a[1] = -0.5; }, "a"},
       {"NaN mass", [&](OtProblem& p, SolverOptions&) { p.b[0] = nan; }, "b"},
       {"zero total mass", [](OtProblem& p, SolverOptions&) { p.b.setZero(); }, "b"},
+      // Finite entries whose sum overflows: accepted before, and scored with a null objective.
+      {"infinite total mass", [](OtProblem& p, SolverOptions&) { p.a << 1.5e308, 1.5e308; }, "a"},
       {"negative reg", [](OtProblem& p, SolverOptions&) { p.reg = -1.0; }, "reg"},
       {"NaN reg", [&](OtProblem& p, SolverOptions&) { p.reg = nan; }, "reg"},
       {"zero reg", [](OtProblem& p, SolverOptions&) { p.reg = 0.0; }, "reg"},

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
@@ -23,6 +25,48 @@ TEST(Sinkhorn, TranslationStepRemovesTheSlowModeOfNearlyBalancedProblems) {
   options.backend["translation_invariant"] = false;
   const OtResult plain = registry().solve("sinkhorn_unbalanced", p, options);
   EXPECT_EQ(plain.status, Status::kIterationLimit) << plain.message;
+}
+
+// The status, message and trace describe the plan that is returned, also when the sweeps run out:
+// the residual of the last sweep is checked, not only that of the sweep before it.
+TEST(Sinkhorn, AtTheIterationLimitTheStatusDescribesTheReturnedPlan) {
+  for (const char* solver : {"sinkhorn_unbalanced", "sinkhorn_balanced"}) {
+    SCOPED_TRACE(solver);
+    const OtProblem p = std::string(solver) == "sinkhorn_balanced" ? random_points_problem(12, 9, 0.1, kInf, 3)
+                                                                   : random_points_problem(12, 9, 0.1, 1.0, 3);
+    SolverOptions options;
+    options.trace = true;
+    const OtResult free_run = registry().solve(solver, p, options);
+    ASSERT_EQ(free_run.status, Status::kConverged) << free_run.message;
+    const int needed = free_run.iterations;
+    ASSERT_GT(needed, 3);
+    // Exactly as many sweeps as it needs: converged, the same plan.
+    options.max_iter = needed;
+    const OtResult just_enough = registry().solve(solver, p, options);
+    EXPECT_EQ(just_enough.status, Status::kConverged) << just_enough.message;
+    EXPECT_TRUE(just_enough.plan == free_run.plan);
+    // One fewer: the limit, with the residual of the returned potentials, one trace row per sweep.
+    options.max_iter = needed - 1;
+    const OtResult short_run = registry().solve(solver, p, options);
+    EXPECT_EQ(short_run.status, Status::kIterationLimit) << short_run.message;
+    ASSERT_EQ(short_run.trace.size(), static_cast<size_t>(needed - 1));
+    EXPECT_EQ(short_run.trace.back().iteration, needed - 1);
+    EXPECT_GT(short_run.trace.back().residual, options.tol);
+    char said[64];
+    std::snprintf(said, sizeof said, "iteration_limit: residual %.3g after %d sweeps", short_run.trace.back().residual,
+                  needed - 1);
+    EXPECT_EQ(short_run.message.rfind(said, 0), 0u) << short_run.message << " / " << said;
+    // The trace rows of the free run are those of the short one, and one more.
+    ASSERT_EQ(free_run.trace.size(), static_cast<size_t>(needed));
+    EXPECT_EQ(free_run.trace[needed - 2].residual, short_run.trace.back().residual);
+    // A single sweep: a finite residual in the message and one trace row.
+    options.max_iter = 1;
+    const OtResult one = registry().solve(solver, p, options);
+    EXPECT_EQ(one.status, Status::kIterationLimit);
+    ASSERT_EQ(one.trace.size(), 1u);
+    EXPECT_TRUE(std::isfinite(one.trace[0].residual));
+    EXPECT_EQ(one.message.find("residual inf"), std::string::npos) << one.message;
+  }
 }
 
 TEST(Sinkhorn, LargeRegMApproachesTheBalancedPlan) {
@@ -87,13 +131,20 @@ TEST(Sinkhorn, TinyRegWithLargeCostsIsFiniteAndHonest) {
   const OtResult scaled = registry().solve("sinkhorn_unbalanced", p, options);
   ASSERT_GT(scaled.plan.size(), 0);
   EXPECT_TRUE(scaled.plan.allFinite());
-  // Epsilon scaling helps: a smaller residual (or convergence) within the same budget.
-  ASSERT_FALSE(plain.trace.empty());
-  ASSERT_FALSE(scaled.trace.empty());
-  EXPECT_TRUE(scaled.converged() || scaled.trace.back().residual < plain.trace.back().residual)
-      << "plain: " << plain.message << "; scaled: " << scaled.message;
-  if (scaled.converged()) {
-    EXPECT_LE(*scaled.evaluation->optimality_residual, 1e-6);
+  // Honest either way: a result short of tol says so, and the residual it reports is that of the
+  // returned plan on the final problem. (Epsilon scaling does not help here: its stages use up
+  // the 3000 sweeps and leave a final-problem residual of 8.8e6 against plain scaling's 9.3e4;
+  // reports used to show the last intermediate stage's residual, which looked better.)
+  for (const OtResult* r : {&plain, &scaled}) {
+    ASSERT_FALSE(r->trace.empty());
+    if (r->converged()) {
+      EXPECT_LE(*r->evaluation->optimality_residual, 1e-6);
+    } else {
+      EXPECT_GT(r->trace.back().residual, options.tol) << r->message;
+      EXPECT_GT(*r->evaluation->optimality_residual, options.tol) << r->message;
+      EXPECT_EQ(r->message.find("stalled since sweep 2 "), std::string::npos)
+          << "an early stage's residual is not the final stage's floor: " << r->message;
+    }
   }
 }
 
