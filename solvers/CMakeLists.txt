@@ -13,6 +13,7 @@ hipbot_module(solvers SOURCES
   entropic_dual.cc
   cross_entropy.cc
   cem_uot.cc
+  auto_solver.cc
 )
 
 # A backend whose package was found: its source, its libraries, and HIPBOT_HAVE_<flag> for

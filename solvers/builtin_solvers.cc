@@ -1,3 +1,4 @@
+#include "solvers/auto_solver.h"
 #include "solvers/cem_uot.h"
 #include "solvers/sinkhorn.h"
 #include "solvers/solver_registry.h"
@@ -49,6 +50,7 @@ void register_builtin_solvers(SolverRegistry& registry) {
                            "built without CHOLMOD (Debian package libsuitesparse-dev)");
 #endif
   registry.add(std::make_unique<CemUotSolver>());
+  registry.add(std::make_unique<AutoSolver>(registry));  // after the backends it picks from
 }
 
 }  // namespace hipbot::solvers

@@ -53,6 +53,42 @@ TEST(Registry, ListedDefaultsAreTheDefaultsTheBackendsApply) {
   EXPECT_EQ(std::get<bool>(typed_default(common[3])), defaults.trace);
 }
 
+// `auto` picks by class, size and reg (solvers/auto_solver.h), says which, and its answer is the
+// chosen backend's.
+TEST(Registry, AutoPicksByClassSizeAndRegAndSaysWhich) {
+  const SolverRegistry& registry = SolverRegistry::instance();
+  struct Case {
+    OtProblem problem;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {random_uniform_problem(12, 2, 0.01, 1.0, 1), "newton_cholmod"},       // small, sharp
+      {random_uniform_problem(12, 2, 0.05, 1.0, 1), "sinkhorn_unbalanced"},  // HiPBOT's reg
+      {random_uniform_problem(8, 1, 0.001, 1.0, 1), "sinkhorn_unbalanced"},  // one column
+      {random_uniform_problem(100, 100, 0.001, 1.0, 1), "sinkhorn_unbalanced"},
+      {random_uniform_problem(10, 10, 0.1, kInf, 1), "sinkhorn_balanced"},
+      {random_uniform_problem(10, 10, 0.0, kInf, 1), "exact_lp"},
+  };
+  for (const Case& c : cases) {
+    const std::string expected = registry.find(c.expected) != nullptr ? c.expected
+                                 : c.problem.balanced()                ? "sinkhorn_balanced"
+                                                                       : "sinkhorn_unbalanced";
+    SCOPED_TRACE(expected);
+    const OtResult chosen = registry.solve("auto", c.problem);
+    const OtResult direct = registry.solve(expected, c.problem);
+    EXPECT_EQ(chosen.status, direct.status);
+    EXPECT_EQ(chosen.message, "auto used " + expected + ": " + direct.message);
+    EXPECT_EQ(chosen.iterations, direct.iterations);
+    EXPECT_TRUE(chosen.plan == direct.plan);
+  }
+  // A refusal by the chosen backend keeps its "field: reason" form.
+  SolverOptions typo;
+  typo.backend["epsilon_scalin"] = true;
+  const OtResult refused = registry.solve("auto", random_uniform_problem(12, 2, 0.05, 1.0, 1), typo);
+  EXPECT_EQ(refused.status, Status::kInvalidInput);
+  EXPECT_EQ(refused.message.rfind("options.epsilon_scalin: ", 0), 0u) << refused.message;
+}
+
 // A deliberately plain solver: the closed form of n x 1 problems.
 class ColumnClosedForm final : public Solver {
  public:
