@@ -57,7 +57,7 @@ foreach(refusal
     "latency_in_sync|episode.latency.fixed_ms: not used in mode sync|run --latency-ms 30"
     "solver_for_rmpflow|rmpflow.solver: unknown key \\(this section has no keys\\)|run --method rmpflow --solver sinkhorn_unbalanced"
     "solver_class|hipbot.solver: 'exact_lp' does not solve|run --solver exact_lp"
-    "unknown_solver|hipbot.solver: unknown or unavailable solver 'sinkhorn_fst' \\(available: cem_uot|run --solver sinkhorn_fst"
+    "unknown_solver|hipbot.solver: unknown or unavailable solver 'sinkhorn_fst' \\(available: auto, cem_uot|run --solver sinkhorn_fst"
     "curl_gain_nan|box.experts.curl.gain: must be a number|run --curl-gain nan"
     "panda_obstacles_51|panda.obstacles: must be in \\[0, 50\\]|run --env panda --obstacles 51"
     "old_key|world.dt: moved to box.world.dt|run --set world.dt=0.1"
