@@ -24,7 +24,7 @@ class AutoSolver final : public Solver {
   // The backends are looked up in `registry` at each solve; it must outlive the solver.
   explicit AutoSolver(const SolverRegistry& registry);
 
-  static constexpr Eigen::Index kNewtonMaxEntries = 1000;
+  static constexpr Eigen::Index kNewtonMaxEntries = 2500;
   static constexpr double kNewtonMaxReg = 0.01;
 
   // The backend the rule picks for `problem` (of class `problem_class`) among those available.
