@@ -62,9 +62,10 @@ json episode_row(const Episode& episode) {
   return row;
 }
 
-// More episodes than any sweep on one machine runs; a config beyond it is a typo, and expanding
-// it would exhaust memory before the first episode.
-constexpr long long kMaxEpisodes = 1'000'000;
+// More episodes than any sweep runs: a config beyond it is a typo. Cells are validated, not
+// episodes, so the bound is what resuming costs: the finished keys are held in memory (about
+// 100 bytes each, 1 GB at the bound).
+constexpr long long kMaxEpisodes = 10'000'000;
 
 Experiment expand_experiment(const json& root, const std::string& yaml_text);
 

@@ -356,14 +356,14 @@ TEST(ResultsStore, AFailedWriteLeavesTheFileAsItWas) {
   fs::remove_all(dir);
 }
 
-TEST(ResultsStore, AMillionEpisodesValidateWithoutBeingMade) {
+TEST(ResultsStore, MillionsOfEpisodesValidateWithoutBeingMade) {
+  // A million seeds over a 2 x 2 grid: four cells validated, no episode made until it runs.
   const Experiment e = load_experiment(
-      "name: big\nvariants: [{method: rmpflow}, {method: hipbot}]\ngrid: {env: [box, maze]}\n"
-      "seeds: {first: 0, count: 250000}\n");
-  EXPECT_EQ(e.size(), 1'000'000u);
+      "name: big\ngrid: {method: [rmpflow, hipbot], env: [box, maze]}\nseeds: {first: 0, count: 1000000}\n");
+  EXPECT_EQ(e.size(), 4'000'000u);
   EXPECT_EQ(e.cells.size(), 4u);
-  EXPECT_EQ(e.episode(999'999).params.at("seed"), 249'999);
-  EXPECT_EQ(e.episode(999'999).spec.env, "maze");
+  EXPECT_EQ(e.episode(3'999'999).params.at("seed"), 999'999);
+  EXPECT_EQ(e.episode(3'999'999).spec.env, "maze");
 }
 
 TEST(ResultsStore, YamlAliasesCannotExpandWithoutBound) {

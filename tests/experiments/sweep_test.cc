@@ -93,10 +93,10 @@ TEST(Sweep, BadConfigsNameTheKeyBeforeAnythingRuns) {
       {"variants: [{method: hipbo}]", "method"},
       {"variants: [{method: hipbot, hipbot: {solver: sinkhorn_fast}}]", "hipbot.solver"},
       {"name: [1, 2]", "name"},
-      {"seeds: {count: 2000000}", "seeds.count"},
+      {"seeds: {count: 20000000}", "seeds.count"},
       {"seeds: {first: 9223372036854775807, count: 2}", "seeds.first"},
       {"grid: {box.obstacle_speed: [1, 2], rollout.horizon: [1, 2, 3]}\nvariants: [{}, {}]\n"
-       "seeds: {count: 200000}", "seeds.count"},
+       "seeds: {count: 2000000}", "seeds.count"},
       {"grid: {{a: 1}: [1]}", "grid"},
   };
   for (const Case& c : cases) {

@@ -49,10 +49,10 @@ expect 2 "^merge: --out '$work/done' is one of the shard folders" -- "$hipbot" m
 : >"$work/a_file"
 expect 2 "^out: '$work/a_file' is a file, not a folder" -- "$hipbot" experiment "$work/tiny.yaml" --out "$work/a_file"
 expect 2 "^out: --out DIR is required" -- "$hipbot" experiment "$work/tiny.yaml"
-# A million episodes validate without --out (the time and memory are in BENCHMARKS.md).
-printf 'name: big\nvariants: [{method: rmpflow}, {method: hipbot}]\ngrid: {env: [box, maze]}\nseeds: {first: 0, count: 250000}\n' >"$work/big.yaml"
+# A million seeds over a 2 x 2 grid validate without --out (time and memory: BENCHMARKS.md).
+printf 'name: big\ngrid: {method: [rmpflow, hipbot], env: [box, maze]}\nseeds: {first: 0, count: 1000000}\n' >"$work/big.yaml"
 "$hipbot" experiment "$work/big.yaml" --validate-only >"$work/out" 2>"$work/err"
-grep -q "valid, 1000000 episodes" "$work/out" || { echo "FAIL: validate-only of a million: $(cat "$work/err")"; failures=$((failures + 1)); }
+grep -q "valid, 4000000 episodes" "$work/out" || { echo "FAIL: validate-only of four million: $(cat "$work/err")"; failures=$((failures + 1)); }
 # An alias bomb: 10^9 values in a few hundred bytes.
 { echo 'a0: &a0 [x, x, x, x, x, x, x, x, x, x]'
   for l in 1 2 3 4 5 6 7 8 9; do p="*a$((l - 1))"; echo "a$l: &a$l [$p, $p, $p, $p, $p, $p, $p, $p, $p, $p]"; done
