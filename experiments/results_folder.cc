@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -18,13 +17,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string read_whole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // One line of the report: the episodes of one parameter set (all but the seed).
 struct ReportGroup {
@@ -146,7 +138,7 @@ FolderContents read_folder(const std::string& dir, const std::string& field) {
     std::sscanf(f.meta.at("shard").get<std::string>().c_str(), "%d/%d", &f.shard_index, &f.shard_count);
   }
   try {
-    f.experiment = load_experiment(read_whole(path / "config.yaml"));
+    f.experiment = load_experiment_file((path / "config.yaml").string());
     f.experiment_name = f.experiment->name;
   } catch (const ConfigError& e) {
     f.config_error = e.what();
@@ -200,11 +192,11 @@ FolderContents merge_sweeps(const std::vector<std::string>& shard_dirs, const st
       throw ConfigError("merge: --out '" + out_dir + "' is one of the shard folders; merge into a new folder");
     }
   }
-  const std::string config = read_whole(fs::path(shard_dirs[0]) / "config.yaml");
+  const std::string config = read_folder_file(fs::path(shard_dirs[0]) / "config.yaml");
   std::vector<FolderContents> shards;
   for (const std::string& shard : shard_dirs) {
     shards.push_back(read_folder(shard, "merge"));
-    if (read_whole(fs::path(shard) / "config.yaml") != config) {
+    if (read_folder_file(fs::path(shard) / "config.yaml") != config) {
       throw ConfigError("merge: '" + shard + "' holds another experiment config than '" + shard_dirs[0] + "'");
     }
     for (const std::string& key : shards.back().rows.conflicts) {
@@ -216,7 +208,7 @@ FolderContents merge_sweeps(const std::vector<std::string>& shard_dirs, const st
   // out_dir: new, empty, or an earlier merge of this experiment (rewritten whole).
   if (fs::exists(out, error)) {
     if (!fs::is_directory(out, error)) throw ConfigError("merge: --out '" + out_dir + "' is a file");
-    const bool ours = fs::exists(out / "config.yaml") && read_whole(out / "config.yaml") == config;
+    const bool ours = fs::exists(out / "config.yaml") && read_folder_file(out / "config.yaml") == config;
     if (!ours && !fs::is_empty(out, error)) {
       throw ConfigError("merge: --out '" + out_dir + "' holds " +
                         (fs::exists(out / "config.yaml") ? "another experiment" : "files of no experiment") +

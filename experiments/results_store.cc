@@ -14,6 +14,7 @@
 #include <ostream>
 #include <random>
 #include <sstream>
+#include <string_view>
 
 #include "blending/parameters.h"
 #include "experiments/output_files.h"
@@ -28,13 +29,6 @@ namespace {
 
 double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::string read_whole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Why `value` is not a results row, or empty when it is one.
@@ -82,7 +76,7 @@ struct LockHolder {
 
 LockHolder read_holder(const fs::path& path) {
   LockHolder h;
-  const json value = json::parse(read_whole(path), nullptr, false);
+  const json value = json::parse(read_folder_file(path), nullptr, false);
   if (!value.is_object()) return h;
   h.pid = value.value("pid", 0LL);
   h.host = value.value("host", std::string());
@@ -138,7 +132,7 @@ bool same_outcome(const json& a, const json& b) { return without_timing(a) == wi
 ResultsFile read_results_file(const fs::path& path) {
   ResultsFile file;
   if (!fs::exists(path)) return file;
-  const std::string text = read_whole(path);
+  const std::string text = read_folder_file(path);
   size_t start = 0, line_number = 0;
   while (start < text.size()) {
     ++line_number;
@@ -187,6 +181,13 @@ KeyedRows rows_by_key(const std::vector<json>& rows) {
   return keyed;
 }
 
+std::string read_folder_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::string row_commit(const json& row, const json& meta) {
   if (row.contains("commit") && row.at("commit").is_string()) return row.at("commit").get<std::string>();
   // Rows of folders written before rows named their commit: the one meta.json named.
@@ -199,7 +200,7 @@ std::string row_commit(const json& row, const json& meta) {
 json read_folder_meta(const fs::path& dir, const std::string& field) {
   const fs::path path = dir / "meta.json";
   if (!fs::exists(path)) return json::object();
-  const json meta = json::parse(read_whole(path), nullptr, false);
+  const json meta = json::parse(read_folder_file(path), nullptr, false);
   if (!meta.is_object()) throw ConfigError(field + ": '" + path.string() + "' is not a JSON object; fix or remove it");
   if (meta.contains("history")) {
     if (!meta.at("history").is_array()) throw ConfigError(field + ": '" + path.string() + "': history must be a list");
@@ -273,10 +274,27 @@ void FolderLock::refresh() {
 RowAppender::RowAppender(const fs::path& results_path, std::ostream& notes) : path_(results_path) {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError("results: cannot open '" + path_.string() + "': " + std::strerror(errno));
-  const std::string text = read_whole(path_);
-  if (text.empty() || text.back() == '\n') return;
-  const size_t line_start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  const std::string tail = text.substr(line_start);
+  // Only the last line matters: read backwards from the end until its start.
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) throw OutputError("results: cannot stat '" + path_.string() + "'");
+  std::string tail;
+  off_t line_start = st.st_size;
+  char chunk[4096];
+  while (line_start > 0) {
+    const off_t from = std::max<off_t>(0, line_start - static_cast<off_t>(sizeof chunk));
+    const ssize_t n = ::pread(fd_, chunk, static_cast<size_t>(line_start - from), from);
+    if (n != line_start - from) throw OutputError("results: cannot read '" + path_.string() + "'");
+    const std::string_view piece(chunk, static_cast<size_t>(n));
+    const size_t newline = piece.rfind('\n');
+    if (newline != std::string_view::npos) {
+      tail.insert(0, piece.substr(newline + 1));
+      line_start = from + static_cast<off_t>(newline) + 1;
+      break;
+    }
+    tail.insert(0, piece);
+    line_start = from;
+  }
+  if (tail.empty()) return;  // empty, or ends with its newline
   auto fail = [&](const std::string& what) {
     throw OutputError("results: cannot repair the last line of '" + path_.string() + "': " + what + ": " +
                       std::strerror(errno));

@@ -66,6 +66,9 @@ struct KeyedRows {
 };
 KeyedRows rows_by_key(const std::vector<nlohmann::json>& rows);
 
+// A file of the folder, whole (meta.json, the lock, config.yaml); empty when it is missing.
+std::string read_folder_file(const std::filesystem::path& path);
+
 // The commit that made a row: its "commit" field, or for rows of folders written before rows named
 // it, the commit of meta.json's first history entry ("unknown" when there is none).
 std::string row_commit(const nlohmann::json& row, const nlohmann::json& meta);
