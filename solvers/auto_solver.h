@@ -6,7 +6,13 @@
 //
 // The rule:
 // - balanced exact (reg = 0): exact_lp;
-// - balanced entropic: sinkhorn_balanced;
+// - balanced entropic: sinkhorn_balanced; when it has not converged after kPolishAfterSweeps
+//   sweeps on a problem of at least 2 rows and 2 columns and at most kPolishMaxEntries entries,
+//   newton_cholmod polishes from its potentials (Sinkhorn contracts slowly at small reg/cost
+//   ratios: 20 000 sweeps leave residuals of 1e-4 on 20 x 20 problems with C/reg up to 1e3,
+//   where 200 sweeps and a few Newton steps reach 1e-10; BENCHMARKS "auto's crossover"). The
+//   polish reads the common options only (its own keys go to sinkhorn_balanced);
+//   `iterations` is then sweeps plus Newton steps and the trace continues across both;
 // - unbalanced: newton_cholmod for problems of at least 2 rows and 2 columns, at most
 //   kNewtonMaxEntries entries and reg <= kNewtonMaxReg (small problems at small reg, where
 //   Sinkhorn contracts slowly and Newton's per-step cost is small); sinkhorn_unbalanced otherwise.
@@ -26,6 +32,8 @@ class AutoSolver final : public Solver {
 
   static constexpr Eigen::Index kNewtonMaxEntries = 2500;
   static constexpr double kNewtonMaxReg = 0.01;
+  static constexpr int kPolishAfterSweeps = 200;
+  static constexpr Eigen::Index kPolishMaxEntries = 40'000;
 
   // The backend the rule picks for `problem` (of class `problem_class`) among those available.
   std::string choose(const OtProblem& problem, ProblemClass problem_class) const;
@@ -33,6 +41,10 @@ class AutoSolver final : public Solver {
  private:
   void do_solve(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
                 OtResult& result) const override;
+
+  // Balanced entropic: Sinkhorn, then (see the rule) a Newton polish from its potentials.
+  void solve_balanced(const OtProblem& problem, const SolverOptions& options,
+                      const SolveClock& clock, OtResult& result) const;
 
   const SolverRegistry& registry_;
 };

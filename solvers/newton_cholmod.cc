@@ -58,7 +58,7 @@ class CholmodSystem {
   // u columns hold their diagonal, v_j columns the kept plan entries of column j, then their
   // diagonal. Returns the number of plan entries kept.
   Index assemble(const Eigen::MatrixXd& plan, const Eigen::VectorXd& diagonal, double scale,
-                 Index unknowns, double truncation) {
+                 Index unknowns, double truncation, double damping) {
     const Index n = plan.rows();
     const Index v_columns = unknowns - n;
     Index kept = 0;
@@ -81,7 +81,7 @@ class CholmodSystem {
     for (Index k = 0; k < n; ++k) {
       column_start[k] = next;
       row[next] = static_cast<int>(k);
-      value[next++] = diagonal[k];
+      value[next++] = diagonal[k] + damping;
     }
     for (Index j = 0; j < v_columns; ++j) {
       column_start[n + j] = next;
@@ -92,7 +92,7 @@ class CholmodSystem {
         value[next++] = plan(i, j) / scale;
       }
       row[next] = static_cast<int>(n + j);
-      value[next++] = diagonal[n + j];
+      value[next++] = diagonal[n + j] + damping;
     }
     if (column_start[unknowns] != next) pattern_changed_ = true;
     column_start[unknowns] = next;
@@ -177,9 +177,15 @@ void NewtonCholmodSolver::do_solve(const OtProblem& problem, const SolverOptions
   // double-precision floor of the residual (about (reg_m / reg) * eps per unit of
   // log-marginal, see README) steps are noise.
   constexpr int kStepsWithoutProgress = 5;
+  constexpr int kMaxDampingRaises = 40;
+  constexpr double kDampingGrowth = 4.0;
   int steps_without_progress = 0;
   double best_residual = kInf;
   bool made_progress = true;  // the last step lowered J by more than its rounding level
+  // The Levenberg-Marquardt shift of H's diagonal is damping_factor * |gradient|_inf (see
+  // newton_cholmod.h); 0 until a plain step fails.
+  double damping_factor = 0.0;
+  int damped_steps = 0;
   auto stop = [&](Status status, const std::string& why) {
     result.status = status;
     result.message = why + ", residual " + number_text(progress.last_residual(), 3) + " after " +
@@ -206,48 +212,72 @@ void NewtonCholmodSolver::do_solve(const OtProblem& problem, const SolverOptions
       break;
     }
     dual.hessian_diagonal(x.data(), diagonal);
-    step = -gradient.head(unknowns);
-    double truncation = settings.truncation;
-    Index kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation);
-    bool solved = kept >= 0 && system.solve(step);
-    if (!solved && truncation > 0.0) {
-      truncation = 0.0;
-      step = -gradient.head(unknowns);
-      kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation);
-      solved = kept >= 0 && system.solve(step);
-    }
-    if (!solved) {
-      stop(Status::kNumericalFailure, "CHOLMOD could not factorise the Newton system");
-      return;
-    }
-    kept_entries += kept;
-    total_entries += dual.rows() * (unknowns - dual.rows());
     // J is recentred at x (value 0), so the line search compares changes computed to their own
     // precision, and changes below the rounding level count as no change: otherwise rows with
     // tiny plan entries, whose steps change J by less than its rounding, could never move.
-    if (!dual.recentre(x.data())) {
-      stop(Status::kNumericalFailure, "the dual point overflows");
-      return;
-    }
-    value = 0.0;
-    const double noise = dual.rounding_level();
-    const double slope = gradient.head(unknowns).dot(step);
-    double t = 1.0, trial_value = 0.0;
-    bool accepted = false;
-    for (int backtrack = 0; backtrack < settings.max_backtracks; ++backtrack, t *= 0.5) {
-      trial = x;
-      trial.head(unknowns) += t * step;
-      if (dual.evaluate(trial.data(), &trial_value, trial_gradient.data()) &&
-          trial_value <= value + settings.armijo * t * slope + noise + dual.rounding_level()) {
-        accepted = true;
-        break;
+    // Recentring after assembling keeps the Hessian the one of the cached plan.
+    bool recentred = false;
+    double noise = 0.0;  // J's rounding level at x
+    double trial_value = 0.0;
+    bool accepted = false, solved = false;
+    double step_length = 0.0;
+    for (int raise = 0;; ++raise) {
+      if (raise > 0) {
+        // Restore the cache at x (the line search overwrote it): recentred, x evaluates to the
+        // reference plan exactly.
+        dual.evaluate(x.data(), &value, trial_gradient.data());
+        damping_factor = damping_factor > 0.0 ? kDampingGrowth * damping_factor : 1.0;
       }
+      const double damping =
+          damping_factor * gradient.head(unknowns).lpNorm<Eigen::Infinity>();
+      step = -gradient.head(unknowns);
+      double truncation = settings.truncation;
+      Index kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation, damping);
+      solved = kept >= 0 && system.solve(step);
+      if (!solved && truncation > 0.0) {
+        truncation = 0.0;
+        step = -gradient.head(unknowns);
+        kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation, damping);
+        solved = kept >= 0 && system.solve(step);
+      }
+      if (solved) {
+        kept_entries += kept;
+        total_entries += dual.rows() * (unknowns - dual.rows());
+        if (!recentred && !dual.recentre(x.data())) {
+          stop(Status::kNumericalFailure, "the dual point overflows");
+          return;
+        }
+        if (!recentred) noise = dual.rounding_level();
+        recentred = true;
+        value = 0.0;
+        const double slope = gradient.head(unknowns).dot(step);
+        double t = 1.0;
+        for (int backtrack = 0; backtrack < settings.max_backtracks; ++backtrack, t *= 0.5) {
+          trial = x;
+          trial.head(unknowns) += t * step;
+          if (dual.evaluate(trial.data(), &trial_value, trial_gradient.data()) &&
+              trial_value <= value + settings.armijo * t * slope + noise + dual.rounding_level()) {
+            accepted = true;
+            step_length = t;
+            break;
+          }
+        }
+      }
+      if (accepted || raise >= kMaxDampingRaises) break;
+    }
+    if (!solved && !recentred) {
+      stop(Status::kNumericalFailure, "CHOLMOD could not factorise the Newton system");
+      return;
     }
     if (!accepted) {
       // Leave the dual's cache at x for finish().
       dual.evaluate(x.data(), &value, gradient.data());
       stop(Status::kStalled, "the line search made no progress (roundoff)");
       break;
+    }
+    if (damping_factor > 0.0) {
+      if (step_length == 1.0) damping_factor /= kDampingGrowth;
+      ++damped_steps;
     }
     made_progress = trial_value < -(noise + dual.rounding_level());
     x.swap(trial);
@@ -262,6 +292,9 @@ void NewtonCholmodSolver::do_solve(const OtProblem& problem, const SolverOptions
     }
   }
   result.iterations = iteration;
+  if (damped_steps > 0) {
+    result.message += "; " + std::to_string(damped_steps) + " damped (Levenberg-Marquardt) steps";
+  }
   if (total_entries > 0 && settings.truncation > 0.0) {
     result.message += "; Hessians kept " +
                       number_text(100.0 * static_cast<double>(kept_entries) /

@@ -20,6 +20,15 @@
 // Balanced problems: the dual is invariant to (u + t, v - t) and H is singular, so v_{m-1} is
 // pinned at its initial value and the reduced system is solved.
 //
+// Small reg: far from the optimum the plain Newton step of a nearly singular H (rows whose plan
+// entries underflow, a plan close to a permutation) can be so long that no halving of it lowers
+// J, or H cannot be factorised. Then the step is recomputed from H + mu I with
+// mu = lambda |grad J|_inf (Levenberg-Marquardt), lambda starting at 1 and growing 4-fold per
+// failed attempt (up to 40); each full step accepted afterwards divides lambda by 4, so the shift
+// fades as the gradient shrinks and the last steps are Newton's. Problems the plain step solves
+// never use it. This takes Newton from 10 of 24 to 24 of 24 on the hard suite's reg 1e-3 problems
+// (README "Hard problems"); the message counts the damped steps.
+//
 // Stopping: the stopping residual of entropic_dual.h <= SolverOptions::tol; max_iter counts
 // Newton steps; time_limit_s is checked at each step. A line search that cannot decrease J
 // (roundoff), or 5 steps in a row that neither halve the best residual nor lower J by more

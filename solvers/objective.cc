@@ -68,6 +68,8 @@ double wrong_zeros(const Eigen::ArrayXd& p, const Eigen::ArrayXd& costs, const E
   return worst;
 }
 
+double finite_or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
+
 }  // namespace
 
 PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& plan,
@@ -95,6 +97,7 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
                           : Eigen::ArrayXd(-potentials->f.array());
   }
   double entropy_term = 0.0;
+  double largest_log = 0.0;  // max |log P_ij| over the normal entries
   double worst = 0.0;
   if (reg > 0.0) {
     // Column by column with Eigen's vectorised log; entries with P_ij = 0 are masked out
@@ -104,6 +107,8 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
       const auto p = plan.col(j).array();
       column = p.log();
       entropy_term += entropy_sum(p, column);
+      largest_log = std::max(
+          largest_log, (p >= std::numeric_limits<double>::min()).select(column.abs(), 0.0).maxCoeff());
       if (!entropic_residual) continue;
       const double col_term =
           unbalanced ? problem.reg_m_b * std::log(c[j] / problem.b[j]) : -potentials->g[j];
@@ -115,6 +120,13 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
     }
   }
   eval.objective = objective_from_parts(problem, eval.transport_cost, entropy_term, r, c);
+  // Unbalanced: the residual reads reg_m log(r_i / a_i) / reg, which multiplies the marginals'
+  // relative rounding by reg_m / reg.
+  const double marginal_weight =
+      unbalanced && reg > 0.0 ? 1.0 + (finite_or_zero(problem.reg_m_a) + finite_or_zero(problem.reg_m_b)) / reg
+                              : 1.0;
+  eval.residual_rounding =
+      4.0 * std::numeric_limits<double>::epsilon() * largest_log * marginal_weight;
 
   if (entropic_residual) {
     eval.optimality_residual = worst / reg;
@@ -131,6 +143,15 @@ PlanEvaluation evaluate_plan(const OtProblem& problem, const Eigen::MatrixXd& pl
     eval.optimality_residual = worst / std::max(1.0, C.cwiseAbs().maxCoeff());
   }
   return eval;
+}
+
+double tol_residual(const OtProblem& problem, const PlanEvaluation& evaluation) {
+  return problem.balanced() ? evaluation.marginal_residual
+                            : evaluation.optimality_residual.value_or(kInf);
+}
+
+bool meets_tol(const OtProblem& problem, const PlanEvaluation& evaluation, double tol) {
+  return tol_residual(problem, evaluation) <= tol + evaluation.residual_rounding;
 }
 
 }  // namespace hipbot::solvers

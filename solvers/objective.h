@@ -34,7 +34,20 @@ struct PlanEvaluation {
   // (||P 1 - a||_1 + ||P^T 1 - b||_1) / sum(a): feasibility for balanced problems, and how far
   // an unbalanced plan's marginals are from the priors.
   double marginal_residual = 0.0;
+  // The rounding a residual read from this plan carries: an entry formed as exp(x) in double
+  // precision is off by up to |x| eps relatively, so neither residual can be trusted below
+  // 4 eps max |log P_ij| (over the normal entries; 0 for the exact LP), times
+  // 1 + (reg_m_a + reg_m_b) / reg (finite sides) for the unbalanced one, whose
+  // reg_m log(r_i / a_i) / reg terms scale the marginals' rounding by reg_m / reg. Balanced at
+  // reg 1e-3 with costs near 2: ~2e-12; unbalanced at reg 1e-3, reg_m 1: ~1e-9.
+  double residual_rounding = 0.0;
 };
+
+// The residual SolverOptions::tol applies to (marginal_residual when balanced, else
+// optimality_residual; inf when that is missing), within tol up to the plan's rounding:
+// what `converged` promises of every exact backend (Solver::solve checks it).
+bool meets_tol(const OtProblem& problem, const PlanEvaluation& evaluation, double tol);
+double tol_residual(const OtProblem& problem, const PlanEvaluation& evaluation);
 
 // `plan` must be n x m, finite and nonnegative; `potentials` may be null or have the problem's
 // sizes.

@@ -44,4 +44,29 @@ OtProblem random_points_problem(Eigen::Index n, Eigen::Index m, double reg, doub
   return make_unbalanced_problem(std::move(C), std::move(a), std::move(b), reg, reg_m);
 }
 
+std::vector<NamedProblem> hard_problems() {
+  std::vector<NamedProblem> problems;
+  for (Eigen::Index size = 20; size <= 100; size += 20) {
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      const std::string shape = std::to_string(size) + "x" + std::to_string(size) + " seed " + std::to_string(seed);
+      OtProblem uniform = random_uniform_problem(size, size, 0.01, kInf, seed);
+      problems.push_back({"balanced uniform " + shape,
+                          make_balanced_problem(uniform.C * 10.0, uniform.a, uniform.b, 0.01)});
+      OtProblem points = random_points_problem(size, size, 0.01, kInf, seed);
+      problems.push_back({"balanced points " + shape,
+                          make_balanced_problem(points.C * 10.0, points.a, points.b, 0.01)});
+    }
+  }
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    OtProblem p = random_uniform_problem(30, 40, 1e-3, kInf, seed);
+    const std::string name = "small reg 30x40 seed " + std::to_string(seed);
+    problems.push_back({name + " uniform masses",
+                        make_balanced_problem(p.C.array() + 1.0, Eigen::VectorXd::Constant(30, 1.0 / 30),
+                                              Eigen::VectorXd::Constant(40, 1.0 / 40), 1e-3)});
+    problems.push_back({name + " random masses",
+                        make_balanced_problem(p.C.array() + 1.0, p.a, p.b, 1e-3)});
+  }
+  return problems;
+}
+
 }  // namespace hipbot::solvers

@@ -169,6 +169,16 @@ OtResult Solver::solve(const OtProblem& problem, const SolverOptions& options) c
     const bool has_potentials = result.potentials.f.size() == problem.rows();
     result.evaluation =
         evaluate_plan(problem, result.plan, has_potentials ? &result.potentials : nullptr);
+    // `converged` means one thing for every exact backend: the shared evaluator finds the
+    // returned plan within tol (objective.h meets_tol), whatever the backend's own test was.
+    if (result.converged() && !capabilities_.approximate && problem.reg > 0.0 &&
+        !meets_tol(problem, *result.evaluation, options.tol)) {
+      result.status = Status::kStalled;
+      result.message = "the shared evaluator's residual of the returned plan is " +
+                       number_text(tol_residual(problem, *result.evaluation), 4) + " > tol " +
+                       number_text(options.tol, 3) + " (the backend's own test held: " +
+                       result.message + ")";
+    }
   }
   return result;
 }

@@ -29,6 +29,8 @@ struct Capabilities {
   bool approximate = false;
   // L-BFGS backends whose line searches can run out of precision just short of tol: they may end
   // `stalled` with the residual within this factor of tol (1 = they converge or say otherwise).
+  // inf: the residual is not promised (ipopt_uot, whose own test is another quantity; solve()
+  // turns its `converged` into `stalled` when the shared evaluator finds the plan above tol).
   double may_stall_within = 1.0;
   std::vector<OptionSpec> options;
 

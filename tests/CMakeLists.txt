@@ -21,6 +21,9 @@ hipbot_test(solvers_test
   solvers/stress_test.cc
 )
 target_link_libraries(solvers_test PRIVATE hipbot::solvers)
+if(HIPBOT_SANITIZE)
+  target_compile_definitions(solvers_test PRIVATE HIPBOT_SANITIZER_BUILD)
+endif()
 
 hipbot_test(experiments_test
   experiments/solve_json_test.cc

@@ -5,11 +5,15 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "solvers/objective.h"
 #include "solvers/ot_problem.h"
+#include "solvers/ot_result.h"
 #include "solvers/random_problems.h"
+#include "solvers/solver_options.h"
 
 namespace hipbot::solvers::testing {
 
@@ -138,6 +142,38 @@ inline std::vector<Fixture> shared_fixtures() {
     add("3x4 balanced entropic, zero row", make_balanced_problem(C, a0, b, 0.05), {});
   }
   return fixtures;
+}
+
+// The hard-problem suite (random_problems.h hard_problems()) is solved at these options: tol
+// 1e-10 within 20 000 iterations, and 2 s per problem so that a slow backend cannot stall a test.
+inline SolverOptions hard_problem_options() {
+  SolverOptions options;
+  options.tol = 1e-10;
+  options.max_iter = 20000;
+  options.time_limit_s = 2.0;
+  return options;
+}
+
+// What every backend's answer on a hard problem must be: `converged` with the shared evaluator's
+// residual (the one SolverOptions::tol applies to) within tol, or a status that says it is not
+// (iteration_limit, stalled, time_limit) with a finite plan. Empty when that holds; else why not.
+inline std::string dishonest_outcome(const OtProblem& problem, const SolverOptions& options,
+                                     const OtResult& result) {
+  if (!result.evaluation || !result.plan.allFinite()) {
+    return std::string(to_string(result.status)) + " without a finite plan: " + result.message;
+  }
+  if (result.converged()) {
+    if (meets_tol(problem, *result.evaluation, options.tol)) return {};
+    char text[128];
+    std::snprintf(text, sizeof text, "converged, but the evaluator's residual is %.3e (tol %.1e)",
+                  tol_residual(problem, *result.evaluation), options.tol);
+    return text;
+  }
+  if (result.status == Status::kIterationLimit || result.status == Status::kStalled ||
+      result.status == Status::kTimeLimit) {
+    return {};
+  }
+  return std::string(to_string(result.status)) + ": " + result.message;
 }
 
 }  // namespace hipbot::solvers::testing

@@ -150,7 +150,12 @@ TEST(UnbalancedSolvers, AgreeOnRandomProblems) {
         EXPECT_LE(objective_gap, 1e-3) << result.message;
         continue;
       }
-      ASSERT_TRUE(result.converged()) << result.message;
+      // Ipopt's own test can hold short of the shared evaluator's tol: `stalled` (ipopt_uot.h).
+      const double may_stall_within = SolverRegistry::instance().find(name)->capabilities().may_stall_within;
+      ASSERT_TRUE(result.converged() ||
+                  (result.status == Status::kStalled &&
+                   *result.evaluation->optimality_residual <= may_stall_within * SolverOptions{}.tol))
+          << result.message;
       const double plan_tolerance = name == "ipopt_uot" ? 1e-5 : 1e-6;
       EXPECT_LE((result.plan - reference.plan).cwiseAbs().maxCoeff(), plan_tolerance * mass);
       EXPECT_LE(objective_gap, name == "ipopt_uot" ? 1e-7 : 1e-9);

@@ -1,4 +1,6 @@
 // ipopt_uot against sinkhorn_unbalanced (two independent methods), and its status mapping.
+// Ipopt's own test (its scaled NLP error <= tol) can hold while the shared evaluator's residual
+// of the plan is above tol: Solver::solve then says `stalled`, within Capabilities::may_stall_within.
 #include <gtest/gtest.h>
 
 #include "solvers/random_problems.h"
@@ -21,9 +23,16 @@ TEST(IpoptUot, AgreesWithSinkhornOnRandomProblems) {
     options.tol = 1e-8;
     const OtResult interior = ipopt()->solve(p, options);
     const OtResult scaling = SolverRegistry::instance().solve("sinkhorn_unbalanced", p);
-    ASSERT_TRUE(interior.converged()) << interior.message;
+    ASSERT_TRUE(interior.converged() ||
+                (interior.status == Status::kStalled &&
+                 *interior.evaluation->optimality_residual <= ipopt()->capabilities().may_stall_within * options.tol))
+        << interior.message;
     ASSERT_TRUE(scaling.converged()) << scaling.message;
     const double mass = scaling.plan.sum();
+    // What the blender uses: each agent's temperatures (columns scaled to sum 1).
+    const Eigen::MatrixXd beta_interior = interior.plan.array().rowwise() / interior.plan.colwise().sum().array();
+    const Eigen::MatrixXd beta_scaling = scaling.plan.array().rowwise() / scaling.plan.colwise().sum().array();
+    EXPECT_LT((beta_interior - beta_scaling).cwiseAbs().maxCoeff(), 1e-6);
     EXPECT_LT((interior.plan - scaling.plan).cwiseAbs().maxCoeff(), 1e-5 * mass);
     EXPECT_NEAR(interior.evaluation->objective, scaling.evaluation->objective,
                 1e-6 * std::max(1.0, std::abs(scaling.evaluation->objective)));
@@ -45,6 +54,21 @@ TEST(IpoptUot, StatusesMapFromIpopt) {
   options.time_limit_s = 1e-9;
   const OtResult timed = ipopt()->solve(p, options);
   EXPECT_EQ(timed.status, Status::kTimeLimit) << timed.message;
+}
+
+// HiPBOT's rollouts give costs in pixels and plans of mass ~1e-20: Ipopt's absolute tolerances
+// would see every entry as zero. It solves the problem with costs C - min C, whose plan is the
+// same one scaled by exp(min C / (reg + reg_m_a + reg_m_b)), and maps it back.
+TEST(IpoptUot, TinyPlanMassIsResolvedRelatively) {
+  if (ipopt() == nullptr) GTEST_SKIP() << "ipopt_uot not available";
+  OtProblem p = random_points_problem(8, 2, 0.05, 1.0, 5);
+  p.C.array() += 50.0;  // plan mass ~ exp(-50 / 2.05) ~ 2e-11
+  const OtResult interior = ipopt()->solve(p);
+  const OtResult scaling = SolverRegistry::instance().solve("sinkhorn_unbalanced", p);
+  ASSERT_TRUE(scaling.converged()) << scaling.message;
+  ASSERT_TRUE(interior.evaluation.has_value()) << interior.message;
+  EXPECT_LT(scaling.plan.sum(), 1e-9);
+  EXPECT_LT((interior.plan - scaling.plan).cwiseAbs().maxCoeff(), 1e-6 * scaling.plan.sum());
 }
 
 TEST(IpoptUot, UnknownOptionIsRefused) {

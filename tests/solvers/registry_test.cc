@@ -5,8 +5,10 @@
 #include <new>
 #include <variant>
 
+#include "solvers/auto_solver.h"
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
+#include "solvers/testing/fixtures.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -89,6 +91,40 @@ TEST(Registry, AutoPicksByClassSizeAndRegAndSaysWhich) {
   EXPECT_EQ(refused.message.rfind("options.epsilon_scalin: ", 0), 0u) << refused.message;
 }
 
+// Balanced problems Sinkhorn does not finish in 200 sweeps: Newton polishes from its potentials,
+// the message says so, iterations add up and the trace runs on across both.
+TEST(Registry, AutoPolishesSlowBalancedSinkhornWithNewton) {
+  const SolverRegistry& registry = SolverRegistry::instance();
+  if (registry.find("newton_cholmod") == nullptr) GTEST_SKIP() << "newton_cholmod not available";
+  const std::vector<NamedProblem> problems = hard_problems();
+  const auto found = std::find_if(problems.begin(), problems.end(), [](const NamedProblem& p) {
+    return p.name == "balanced uniform 20x20 seed 7";
+  });
+  ASSERT_NE(found, problems.end());
+  const NamedProblem& hard = *found;
+  SolverOptions options = testing::hard_problem_options();
+  options.trace = true;
+  const OtResult polished = registry.solve("auto", hard.problem, options);
+  ASSERT_TRUE(polished.converged()) << polished.message;
+  EXPECT_EQ(polished.message.rfind("auto used sinkhorn_balanced (iteration_limit: ", 0), 0u) << polished.message;
+  EXPECT_NE(polished.message.find("then newton_cholmod from its potentials: converged"), std::string::npos);
+  EXPECT_GT(polished.iterations, AutoSolver::kPolishAfterSweeps);
+  ASSERT_FALSE(polished.trace.empty());
+  EXPECT_EQ(polished.trace.back().iteration, polished.iterations);
+  for (size_t k = 1; k < polished.trace.size(); ++k) {
+    EXPECT_GE(polished.trace[k].iteration, polished.trace[k - 1].iteration);
+    EXPECT_GE(polished.trace[k].time_s, polished.trace[k - 1].time_s);
+  }
+  // Sinkhorn alone, given the same 20 000 sweeps, is still short of tol.
+  const OtResult alone = registry.solve("sinkhorn_balanced", hard.problem, options);
+  EXPECT_EQ(alone.status, Status::kIterationLimit) << alone.message;
+  // With max_iter at most the polish threshold, auto is Sinkhorn alone.
+  options.max_iter = AutoSolver::kPolishAfterSweeps;
+  const OtResult unpolished = registry.solve("auto", hard.problem, options);
+  EXPECT_EQ(unpolished.status, Status::kIterationLimit);
+  EXPECT_EQ(unpolished.message.rfind("auto used sinkhorn_balanced: ", 0), 0u) << unpolished.message;
+}
+
 // A deliberately plain solver: the closed form of n x 1 problems.
 class ColumnClosedForm final : public Solver {
  public:
@@ -128,6 +164,45 @@ TEST(Registry, RunTimeRegistrationAndTheSharedEvaluator) {
   EXPECT_LT((mine.plan - reference.plan).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_LE(*mine.evaluation->optimality_residual, 1e-9);  // scored by the shared evaluator
   EXPECT_NEAR(mine.evaluation->objective, reference.evaluation->objective, 1e-12);
+}
+
+// A backend whose own test is not the shared one: it says converged on a plan with the right row
+// sums only.
+class Overclaiming final : public Solver {
+ public:
+  Overclaiming() : Solver("overclaiming", [] {
+    Capabilities caps;
+    caps.problem_classes = {ProblemClass::kUnbalancedEntropic, ProblemClass::kBalancedEntropic};
+    return caps;
+  }()) {}
+
+ private:
+  void do_solve(const OtProblem& p, const SolverOptions&, const SolveClock&,
+                OtResult& result) const override {
+    result.plan = p.a * Eigen::RowVectorXd::Constant(p.cols(), 1.0 / static_cast<double>(p.cols()));
+    result.status = Status::kConverged;
+    result.message = "my own test held";
+  }
+};
+
+// `converged` means the shared evaluator finds the plan within tol, whatever the backend says.
+TEST(Registry, AConvergedTheEvaluatorRefutesIsStalled) {
+  SolverRegistry registry;
+  registry.add(std::make_unique<Overclaiming>());
+  registry.add(std::make_unique<ColumnClosedForm>());
+  for (const OtProblem& p : {random_uniform_problem(5, 4, 0.05, 1.0, 3),
+                             random_uniform_problem(5, 4, 0.05, kInf, 3)}) {
+    const OtResult r = registry.solve("overclaiming", p);
+    EXPECT_EQ(r.status, Status::kStalled) << r.message;
+    EXPECT_EQ(r.message.rfind("the shared evaluator's residual of the returned plan is ", 0), 0u) << r.message;
+    EXPECT_NE(r.message.find("(the backend's own test held: my own test held)"), std::string::npos);
+    EXPECT_EQ(r.plan.size(), 20);  // the plan is kept, as for any stalled solve
+  }
+  // An exact answer stays converged at any tol: the plan's own rounding is allowed for.
+  SolverOptions strict;
+  strict.tol = 1e-300;
+  const OtResult exact = registry.solve("column_closed_form", random_uniform_problem(9, 1, 0.05, 1.0, 2), strict);
+  EXPECT_TRUE(exact.converged()) << exact.message;
 }
 
 // Backends that throw: solve() turns it into a numerical failure without a plan.

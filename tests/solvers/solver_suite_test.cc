@@ -23,6 +23,8 @@ struct Expectation {
   // ~1e16 below the largest (entropic_dual.h): on such fixtures they may stop short of tol, and
   // must then say so (stalled or iteration_limit) with the objective still right.
   bool limited_by_plan_range = false;
+  // Converges on every problem of the hard-problem suite it takes (README "Hard problems").
+  bool converges_on_hard_problems = false;
 };
 
 Expectation expectation_for(const std::string& solver) {
@@ -33,7 +35,8 @@ Expectation expectation_for(const std::string& solver) {
       // Interior point: plans to a few 1e-6 of the mass at tol 1e-9; tiny entries are only
       // resolved to the barrier's accuracy, so their log-stationarity is not promised.
       {"ipopt_uot", {100.0, kInf}},
-      {"newton_cholmod", {1.0, 1e-8}},
+      {"newton_cholmod", {1.0, 1e-8, 0.0, false, true}},
+      {"auto", {1.0, 1e-8, 0.0, false, true}},
       {"nlopt_dual", {1.0, 1e-8, 0.0, true}},
       {"ceres_dual", {1.0, 1e-8, 0.0, true}},
       // Cross-entropy search: documented at 1e-3 relative objective gap on small problems.
@@ -189,6 +192,39 @@ TEST_P(SolverSuite, RandomShapesMeetTheSharedConditions) {
       }
     }
   }
+}
+
+// The hard-problem suite: an honest status from every backend that takes a problem, and
+// convergence from those that promise it. The sanitizer build, ~10x slower, takes every 4th.
+TEST_P(SolverSuite, HardProblems) {
+  const Solver* s = solver();
+  if (s == nullptr) GTEST_SKIP() << GetParam() << " is not available in this build";
+  const Expectation expect = expectation_for(GetParam());
+  const SolverOptions options = testing::hard_problem_options();
+#ifdef HIPBOT_SANITIZER_BUILD
+  constexpr size_t kStride = 4;
+#else
+  constexpr size_t kStride = 1;
+#endif
+  const std::vector<NamedProblem> problems = hard_problems();
+  int taken = 0, converged = 0;
+  for (size_t k = 0; k < problems.size(); k += kStride) {
+    const NamedProblem& hard = problems[k];
+    if (!s->capabilities().accepts(ProblemClass::kBalancedEntropic) ||
+        hard.problem.C.size() > s->capabilities().max_entries) {
+      continue;
+    }
+    SCOPED_TRACE(hard.name);
+    ++taken;
+    const OtResult result = s->solve(hard.problem, options);
+    EXPECT_EQ(testing::dishonest_outcome(hard.problem, options, result), "");
+    converged += result.converged();
+    if (expect.converges_on_hard_problems) {
+      EXPECT_TRUE(result.converged()) << to_string(result.status) << ": " << result.message;
+    }
+  }
+  std::printf("%s: converged on %d of the %d hard problems it takes\n", GetParam().c_str(),
+              converged, taken);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, SolverSuite,
