@@ -63,7 +63,7 @@ AgreementReport agree(const std::vector<SolveRequest>& problems,
     double reference_residual = solvers::kInf;
     for (size_t k = 0; k < chosen.size(); ++k) {
       const auto& caps = chosen[k]->capabilities();
-      if (!problem_class || !caps.accepts(*problem_class) || request.problem.C.size() > caps.max_entries) {
+      if (!problem_class || !caps.accepts(*problem_class) || !caps.takes_size(request.problem.rows(), request.problem.cols())) {
         continue;
       }
       results[k] = chosen[k]->solve(request.problem, request.options);

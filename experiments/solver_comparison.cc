@@ -35,7 +35,7 @@ std::vector<ComparisonRow> run_comparison(const std::vector<ComparisonCase>& cas
     for (const auto& entry : registry.entries()) {
       if (entry.solver == nullptr || !problem_class ||
           !entry.solver->capabilities().accepts(*problem_class) ||
-          c.problem.C.size() > entry.solver->capabilities().max_entries) {
+          !entry.solver->capabilities().takes_size(c.problem.rows(), c.problem.cols())) {
         continue;
       }
       ComparisonRow row{c.name, entry.solver->solve(c.problem), std::nan(""), std::nan("")};

@@ -14,6 +14,8 @@ hipbot_module(solvers SOURCES
   cross_entropy.cc
   cem_uot.cc
   auto_solver.cc
+  dual_newton.cc
+  newton_dense.cc
 )
 
 # A backend whose package was found: its source, its libraries, and HIPBOT_HAVE_<flag> for

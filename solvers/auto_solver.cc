@@ -39,7 +39,7 @@ namespace {
 bool time_left(const SolverOptions& options, const SolveClock& clock, const std::string& backend,
                SolverOptions& delegated, OtResult& result) {
   if (!std::isfinite(options.time_limit_s)) return true;
-  delegated.time_limit_s = options.time_limit_s - clock.elapsed_s();
+  delegated.time_limit_s = clock.remaining_s();  // auto's own evaluation kept back
   if (delegated.time_limit_s > 0.0) return true;
   result.status = Status::kTimeLimit;
   result.message = "time_limit: no time left to start " + backend;

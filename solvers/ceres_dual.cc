@@ -47,10 +47,14 @@ struct CeresSettings {
 // every update, leaving scaled steepest descent.
 class DualFunction final : public ceres::FirstOrderFunction {
  public:
-  DualFunction(EntropicDual& dual, const double& objective_scale)
-      : dual_(dual), objective_scale_(objective_scale) {}
+  DualFunction(EntropicDual& dual, const double& objective_scale, EvaluationBudget& budget)
+      : dual_(dual), objective_scale_(objective_scale), budget_(budget) {}
+  // Once the budget is spent every evaluation fails, which ends Ceres' line search at once.
   bool Evaluate(const double* x, double* cost, double* gradient) const override {
-    if (!dual_.evaluate(x, cost, gradient)) return false;
+    if (budget_.spent()) return false;
+    const bool finite = dual_.evaluate(x, cost, gradient);
+    budget_.after_evaluation();
+    if (!finite) return false;
     *cost *= objective_scale_;
     if (gradient != nullptr) {
       for (Eigen::Index k = 0; k < dual_.size(); ++k) gradient[k] *= objective_scale_;
@@ -62,6 +66,7 @@ class DualFunction final : public ceres::FirstOrderFunction {
  private:
   EntropicDual& dual_;
   const double& objective_scale_;
+  EvaluationBudget& budget_;
 };
 
 // Ceres hands the callback the accepted iterate through the parameter array
@@ -71,9 +76,10 @@ class DualFunction final : public ceres::FirstOrderFunction {
 class StoppingTest final : public ceres::IterationCallback {
  public:
   StoppingTest(EntropicDual& dual, DualProgress& progress, const std::vector<double>& x,
-               const double& objective_scale)
-      : dual_(dual), progress_(progress), x_(x), objective_scale_(objective_scale) {}
+               const double& objective_scale, const EvaluationBudget& budget)
+      : dual_(dual), progress_(progress), x_(x), objective_scale_(objective_scale), budget_(budget) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (budget_.spent()) return ceres::SOLVER_ABORT;
     double value = 0.0;
     if (!dual_.evaluate(x_.data(), &value, nullptr)) return ceres::SOLVER_CONTINUE;
     if (progress_.stopping_test_holds(x_.data(), iterations_before_ + summary.iteration)) {
@@ -97,6 +103,7 @@ class StoppingTest final : public ceres::IterationCallback {
   DualProgress& progress_;
   const std::vector<double>& x_;
   const double& objective_scale_;
+  const EvaluationBudget& budget_;
   int iterations_before_ = 0;
   int quiet_ = 0;
 };
@@ -130,7 +137,8 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     return;
   }
   double objective_scale = 1.0;
-  StoppingTest stopping_test(dual, progress, x, objective_scale);
+  EvaluationBudget budget(clock);
+  StoppingTest stopping_test(dual, progress, x, objective_scale, budget);
 
   ceres::GradientProblemSolver::Options ceres_options;
   ceres_options.line_search_direction_type = ceres::LBFGS;
@@ -148,7 +156,7 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
 
   // Rounds as in nlopt_dual.h: after a stall (CONVERGENCE on a Ceres tolerance, or a line search
   // FAILURE) the objective is recentred at Ceres' point and the solve restarts from it.
-  const ceres::GradientProblem gradient_problem(new DualFunction(dual, objective_scale));
+  const ceres::GradientProblem gradient_problem(new DualFunction(dual, objective_scale, budget));
   std::vector<double> gradient(x.size());
   ceres::GradientProblemSolver::Summary summary;
   result.iterations = 0;
@@ -157,8 +165,7 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
   for (;;) {
     ceres_options.max_num_iterations = std::max(options.max_iter - result.iterations, 1);
     if (std::isfinite(options.time_limit_s)) {
-      ceres_options.max_solver_time_in_seconds =
-          std::max(options.time_limit_s - clock.elapsed_s(), 1e-6);
+      ceres_options.max_solver_time_in_seconds = std::max(clock.remaining_s(), 1e-6);
     }
     std::string invalid;
     if (!ceres_options.IsValid(&invalid)) {
@@ -174,7 +181,7 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     stopping_test.start_round(result.iterations);
     ceres::Solve(ceres_options, gradient_problem, x.data(), &summary);
     result.iterations += static_cast<int>(summary.iterations.size()) - 1;  // without iteration 0
-    out_of_time = clock.expired() ||
+    out_of_time = clock.expired() || budget.spent() ||
                   (summary.termination_type == ceres::NO_CONVERGENCE &&
                    summary.total_time_in_seconds >= ceres_options.max_solver_time_in_seconds);
     const bool stalled = summary.termination_type == ceres::CONVERGENCE ||

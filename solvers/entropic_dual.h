@@ -128,6 +128,28 @@ class RestartPolicy {
   int rounds_without_progress_ = 0;
 };
 
+// The time budget of an optimiser that calls evaluate() and cannot be interrupted inside it (nor
+// inside its line search): spent once the clock has expired or one more evaluation as long as
+// the last would not fit the time left.
+class EvaluationBudget {
+ public:
+  explicit EvaluationBudget(const SolveClock& clock) : clock_(clock) {}
+  // After each evaluation; returns spent().
+  bool after_evaluation() {
+    const double now_s = clock_.elapsed_s();
+    const double evaluation_s = now_s - last_end_s_;
+    last_end_s_ = now_s;
+    spent_ = spent_ || clock_.expired() || evaluation_s > clock_.remaining_s();
+    return spent_;
+  }
+  bool spent() const { return spent_; }
+
+ private:
+  const SolveClock& clock_;
+  double last_end_s_ = 0.0;
+  bool spent_ = false;
+};
+
 // What the dual backends share around their optimiser: the stopping test at each iterate, the
 // trace, and the hand-over of the final point to the result.
 class DualProgress {

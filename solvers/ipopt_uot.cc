@@ -3,10 +3,13 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <sstream>
 #include <string>
+
+#include "solvers/number_text.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -14,6 +17,33 @@ namespace {
 using Eigen::Index;
 using Ipopt::Number;
 using IpIndex = Ipopt::Index;
+
+// The first iterate of the problem whose plan is the original one times exp(log_scale): the warm
+// start's plan, or else the independent coupling with the geometric mean of the two masses;
+// entries kept strictly inside the bounds.
+Eigen::MatrixXd starting_plan(const OtProblem& problem, double log_scale) {
+  Eigen::MatrixXd plan(problem.rows(), problem.cols());
+  if (problem.warm_start) {
+    const Potentials& p = *problem.warm_start;
+    for (Index j = 0; j < problem.cols(); ++j) {
+      plan.col(j).array() =
+          ((p.f.array() + p.g[j] - problem.C.col(j).array()) / problem.reg + log_scale).exp();
+    }
+  } else {
+    plan = problem.a * problem.b.transpose() / std::sqrt(problem.a.sum() * problem.b.sum());
+  }
+  return plan.cwiseMax(1e-12 * std::min(problem.a.minCoeff(), problem.b.minCoeff()));
+}
+
+// Time to the first iterate, before Ipopt can be interrupted: its first KKT factorisation, whose
+// fill is the dense (n + m) x (n + m) Schur complement once the diagonal P block is eliminated.
+// Measured on a 2.6 GHz Xeon core: 0.08 s at 100 x 100, 3.3 s at 300 x 300, 13.8 s at 500 x 500.
+constexpr double kSecondsPerCubedSize = 1.5e-8;
+
+double predicted_first_iteration_s(const OtProblem& problem) {
+  const double size = static_cast<double>(problem.rows() + problem.cols());
+  return kSecondsPerCubedSize * size * size * size;
+}
 
 // x = [P (column-major, n*m), r (n), c (m)]; constraints r_i - sum_j P_ij = 0 (n) and
 // c_j - sum_i P_ij = 0 (m).
@@ -55,17 +85,7 @@ class UotProgram final : public Ipopt::TNLP {
                           IpIndex, bool init_lambda, Number*) override {
     if (!init_x || init_z || init_lambda) return false;
     Eigen::Map<Eigen::MatrixXd> plan(x, n_, m_);
-    if (problem_.warm_start) {
-      const Potentials& p = *problem_.warm_start;
-      for (Index j = 0; j < m_; ++j) {
-        plan.col(j).array() =
-            ((p.f.array() + p.g[j] - problem_.C.col(j).array()) / problem_.reg + log_scale_).exp();
-      }
-    } else {
-      // The independent coupling with the geometric mean of the two masses.
-      plan = problem_.a * problem_.b.transpose() / std::sqrt(problem_.a.sum() * problem_.b.sum());
-    }
-    plan = plan.cwiseMax(1e-12 * std::min(problem_.a.minCoeff(), problem_.b.minCoeff()));
+    plan = starting_plan(problem_, log_scale_);
     Eigen::Map<Eigen::VectorXd>(x + n_ * m_, n_) = plan.rowwise().sum();
     Eigen::Map<Eigen::VectorXd>(x + n_ * m_ + n_, m_) = plan.colwise().sum().transpose();
     return true;
@@ -147,7 +167,12 @@ class UotProgram final : public Ipopt::TNLP {
                              Number, Number, Number, Number, Number, IpIndex,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iteration;
-    if (clock_.expired()) {
+    // An iteration cannot be interrupted: stop when another one as long as the last would not
+    // fit the time left.
+    const double now = clock_.elapsed_s();
+    const double last_iteration_s = now - last_callback_s_;
+    last_callback_s_ = now;
+    if (clock_.expired() || (iteration > 0 && last_iteration_s > clock_.remaining_s())) {
       stopped_on_time_ = true;
       return false;
     }
@@ -172,6 +197,7 @@ class UotProgram final : public Ipopt::TNLP {
   const double log_scale_;
   Eigen::MatrixXd plan_;
   int iterations_ = 0;
+  double last_callback_s_ = 0.0;
   bool stopped_on_time_ = false;
 };
 
@@ -227,6 +253,17 @@ void IpoptUotSolver::do_solve(const OtProblem& problem, const SolverOptions& opt
   BackendOptionReader reader(options, name());
   const std::string mu_strategy = reader.choice("mu_strategy", "adaptive", {"adaptive", "monotone"});
   if (!accept_backend_options(reader, result)) return;
+  const double shift = problem.C.minCoeff();
+  if (predicted_first_iteration_s(problem) > clock.remaining_s()) {
+    result.status = Status::kTimeLimit;
+    result.message = "time_limit: Ipopt's first iteration would take about " +
+                     number_text(predicted_first_iteration_s(problem), 2) +
+                     " s (predicted from the size; it cannot be interrupted), more than the " +
+                     number_text(std::max(0.0, clock.remaining_s()), 2) +
+                     " s left; the plan is the starting point";
+    result.plan = starting_plan(problem, /*log_scale=*/0.0);
+    return;
+  }
   std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -242,7 +279,7 @@ void IpoptUotSolver::do_solve(const OtProblem& problem, const SolverOptions& opt
     result.message = "numerical_failure: Ipopt failed to initialise";
     return;
   }
-  Ipopt::SmartPtr<UotProgram> program = new UotProgram(problem, problem.C.minCoeff(), clock);
+  Ipopt::SmartPtr<UotProgram> program = new UotProgram(problem, shift, clock);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(program);
   result.iterations = program->iterations();
   const std::string ipopt_says = std::string("Ipopt: ") + ipopt_status_name(status);

@@ -39,10 +39,9 @@ struct NloptSettings {
 struct Callback {
   EntropicDual& dual;
   DualProgress& progress;
-  const SolveClock& clock;
   nlopt_opt optimiser;
+  EvaluationBudget budget;
   int evaluations = 0;
-  bool out_of_time = false;
   double objective_scale = 1.0;  // this round's factor on J (see nlopt_dual.h)
 };
 
@@ -63,8 +62,7 @@ double dual_objective(unsigned, const double* x, double* gradient, void* data) {
   }
   if (gradient != nullptr && cb.progress.stopping_test_holds(x, cb.evaluations)) {
     nlopt_force_stop(cb.optimiser);
-  } else if (cb.clock.expired()) {
-    cb.out_of_time = true;
+  } else if (cb.budget.after_evaluation()) {
     nlopt_force_stop(cb.optimiser);
   }
   return value;
@@ -102,13 +100,13 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     result.message = "NLopt could not create an LD_LBFGS optimiser";
     return;
   }
-  Callback callback{dual, progress, clock, optimiser.get()};
+  Callback callback{dual, progress, optimiser.get(), EvaluationBudget(clock)};
   nlopt_set_min_objective(optimiser.get(), dual_objective, &callback);
   nlopt_set_vector_storage(optimiser.get(), static_cast<unsigned>(settings.memory));
   nlopt_set_ftol_rel(optimiser.get(), settings.ftol_rel);
   nlopt_set_xtol_rel(optimiser.get(), settings.xtol_rel);
   if (std::isfinite(options.time_limit_s)) {
-    nlopt_set_maxtime(optimiser.get(), std::max(options.time_limit_s - clock.elapsed_s(), 1e-6));
+    nlopt_set_maxtime(optimiser.get(), std::max(clock.remaining_s(), 1e-6));
   }
 
   std::vector<double> x(dimension);
@@ -135,7 +133,7 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     const bool stalled = code == NLOPT_SUCCESS || code == NLOPT_FTOL_REACHED ||
                          code == NLOPT_XTOL_REACHED || code == NLOPT_STOPVAL_REACHED ||
                          code == NLOPT_ROUNDOFF_LIMITED || code == NLOPT_FAILURE;
-    if (progress.met() || callback.out_of_time || !stalled) break;
+    if (progress.met() || callback.budget.spent() || !stalled) break;
     if (callback.evaluations >= options.max_iter) {
       code = NLOPT_MAXEVAL_REACHED;
       break;
@@ -153,7 +151,7 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
                    std::to_string(callback.evaluations) + " evaluations";
   if (progress.met()) {
     result.status = Status::kConverged;
-  } else if (callback.out_of_time || code == NLOPT_MAXTIME_REACHED) {
+  } else if (callback.budget.spent() || code == NLOPT_MAXTIME_REACHED) {
     result.status = Status::kTimeLimit;
   } else if (code == NLOPT_MAXEVAL_REACHED) {
     result.status = Status::kIterationLimit;

@@ -97,8 +97,10 @@ bool Capabilities::accepts(ProblemClass problem_class) const {
          problem_classes.end();
 }
 
-SolveClock::SolveClock(double time_limit_s)
-    : start_(Clock::now()), time_limit_s_(time_limit_s), has_limit_(std::isfinite(time_limit_s)) {}
+SolveClock::SolveClock(double time_limit_s, double reserve_s)
+    : start_(Clock::now()),
+      time_limit_s_(time_limit_s - reserve_s),
+      has_limit_(std::isfinite(time_limit_s)) {}
 
 double SolveClock::elapsed_s() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
@@ -116,7 +118,12 @@ Solver::Solver(std::string name, Capabilities capabilities)
     : name_(std::move(name)), capabilities_(std::move(capabilities)) {}
 
 OtResult Solver::solve(const OtProblem& problem, const SolverOptions& options) const {
-  const SolveClock clock(options.time_limit_s);
+  // After the backend stops, the plan is formed and evaluated: O(n m) exponentials and
+  // logarithms, ~25 ns per entry on a 2.6 GHz Xeon core (0.1 s at 2000 x 2000), kept back from
+  // the backend's budget so that the whole solve keeps time_limit_s.
+  constexpr double kFinishSecondsPerEntry = 3e-8;
+  const SolveClock clock(options.time_limit_s,
+                         kFinishSecondsPerEntry * static_cast<double>(problem.C.size()));
   OtResult result;
   result.solver = name_;
   auto refuse = [&](std::string message) {
@@ -137,6 +144,11 @@ OtResult Solver::solve(const OtProblem& problem, const SolverOptions& options) c
   if (problem.C.size() > capabilities_.max_entries) {
     return refuse("C: " + name_ + " takes at most " + std::to_string(capabilities_.max_entries) +
                   " entries (got " + std::to_string(problem.rows()) + " x " +
+                  std::to_string(problem.cols()) + ")");
+  }
+  if (std::min(problem.rows(), problem.cols()) > capabilities_.max_short_side) {
+    return refuse("C: " + name_ + " takes at most " + std::to_string(capabilities_.max_short_side) +
+                  " rows or columns (got " + std::to_string(problem.rows()) + " x " +
                   std::to_string(problem.cols()) + ")");
   }
 

@@ -4,6 +4,7 @@
 // call, runs the backend's do_solve(), checks what came back and scores it with the shared
 // evaluator. A backend only implements do_solve() on a clean problem.
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <string>
@@ -20,6 +21,8 @@ struct Capabilities {
   std::vector<ProblemClass> problem_classes;
   // Largest n * m the backend takes; larger problems are refused with a message naming C.
   Eigen::Index max_entries = std::numeric_limits<Eigen::Index>::max();
+  // Largest min(rows, cols) the backend takes (newton_dense: its dense Schur complement).
+  Eigen::Index max_short_side = std::numeric_limits<Eigen::Index>::max();
   // True when time_limit_s is honoured during the solve; false when it is checked only before
   // the backend starts (the backend cannot be interrupted).
   bool interruptible = true;
@@ -35,15 +38,24 @@ struct Capabilities {
   std::vector<OptionSpec> options;
 
   bool accepts(ProblemClass problem_class) const;
+  // Within max_entries and max_short_side.
+  bool takes_size(Eigen::Index rows, Eigen::Index cols) const {
+    return rows * cols <= max_entries && std::min(rows, cols) <= max_short_side;
+  }
 };
 
 class SolveClock {
  public:
   using Clock = std::chrono::steady_clock;
-  explicit SolveClock(double time_limit_s);
+  // `reserve_s` of the budget is kept back for the work after the backend stops (Solver::solve:
+  // forming the plan and the shared evaluation): expired() and remaining_s() count to
+  // time_limit_s - reserve_s.
+  explicit SolveClock(double time_limit_s, double reserve_s = 0.0);
   double elapsed_s() const;
   // Cheap when there is no limit: no clock read.
   bool expired() const { return has_limit_ && elapsed_s() > time_limit_s_; }
+  // The time left of the budget; inf when there is none.
+  double remaining_s() const { return has_limit_ ? time_limit_s_ - elapsed_s() : kInf; }
 
  private:
   Clock::time_point start_;

@@ -21,8 +21,15 @@ hipbot_test(solvers_test
   solvers/stress_test.cc
 )
 target_link_libraries(solvers_test PRIVATE hipbot::solvers)
+# Time limits are measured on the wall clock: these tests run alone (RUN_SERIAL).
+add_executable(solvers_time_limit_test solvers/time_limit_test.cc)
+target_link_libraries(solvers_time_limit_test PRIVATE GTest::gtest_main hipbot::solvers)
+target_include_directories(solvers_time_limit_test PRIVATE ${PROJECT_SOURCE_DIR})
+hipbot_target_defaults(solvers_time_limit_test)
+gtest_discover_tests(solvers_time_limit_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 if(HIPBOT_SANITIZE)
   target_compile_definitions(solvers_test PRIVATE HIPBOT_SANITIZER_BUILD)
+  target_compile_definitions(solvers_time_limit_test PRIVATE HIPBOT_SANITIZER_BUILD)
 endif()
 
 hipbot_test(experiments_test

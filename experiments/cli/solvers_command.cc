@@ -45,6 +45,18 @@ void print_options(const nlohmann::json& options, const char* label) {
   }
 }
 
+// What may_stall_within (a number, or "inf") promises of a stalled residual.
+std::string stall_note(const nlohmann::json& may_stall_within) {
+  if (may_stall_within.is_string()) {
+    return "\n  its residual is not promised: its own test is another quantity, and it ends stalled "
+           "when the shared evaluator finds the plan above tol";
+  }
+  const double factor = may_stall_within.get<double>();
+  if (factor <= 1.0) return {};
+  return "\n  may end stalled with the residual within " + std::to_string(static_cast<int>(factor)) +
+         "x tol (line searches out of precision)";
+}
+
 int list_solvers(bool as_json) {
   nlohmann::json listing = nlohmann::json::array();
   for (const auto& entry : SolverRegistry::instance().entries()) {
@@ -58,10 +70,18 @@ int list_solvers(bool as_json) {
       for (auto c : caps.problem_classes) classes.push_back(std::string(to_string(c)));
       item["problems"] = classes;
       item["max_entries"] = caps.max_entries;
+      if (caps.max_short_side != std::numeric_limits<Eigen::Index>::max()) {
+        item["max_short_side"] = caps.max_short_side;
+      }
       item["interruptible"] = caps.interruptible;
       item["warm_start"] = caps.uses_warm_start;
       item["approximate"] = caps.approximate;
-      item["may_stall_within"] = caps.may_stall_within;
+      // JSON has no infinity: an unpromised residual is the text "inf".
+      if (std::isfinite(caps.may_stall_within)) {
+        item["may_stall_within"] = caps.may_stall_within;
+      } else {
+        item["may_stall_within"] = "inf";
+      }
       item["options"] = option_listing(caps.options);
     }
     listing.push_back(item);
@@ -92,12 +112,11 @@ int list_solvers(bool as_json) {
               << (item["approximate"].get<bool>()
                       ? "\n  approximate: converged means the search settled, not optimality"
                       : "")
-              << (item["may_stall_within"].get<double>() > 1.0
-                      ? "\n  may end stalled with the residual within " +
-                            std::to_string(static_cast<int>(item["may_stall_within"].get<double>())) +
-                            "x tol (line searches out of precision)"
+              << (item.contains("max_short_side")
+                      ? ", at most " + std::to_string(item["max_short_side"].get<long long>()) +
+                            " rows or columns"
                       : std::string())
-              << '\n';
+              << stall_note(item["may_stall_within"]) << '\n';
     print_options(item["options"], "option");
   }
   return 0;

@@ -52,6 +52,11 @@ BENCHMARK_CAPTURE(BM_TinyBlend, newton, "newton_cholmod")
     ->ArgNames({"n", "m", "warm"})
     ->Args({8, 1, 0})->Args({12, 2, 0})->Args({8, 1, 1})->Args({12, 2, 1})
     ->Unit(benchmark::kMicrosecond);
+// The same Newton iteration with the dense Schur complement instead of CHOLMOD.
+BENCHMARK_CAPTURE(BM_TinyBlend, newton_dense, "newton_dense")
+    ->ArgNames({"n", "m", "warm"})
+    ->Args({8, 1, 0})->Args({12, 2, 0})->Args({8, 1, 1})->Args({12, 2, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 // A fixed number of sweeps (second argument), domain chosen automatically. The time per sweep is
 // (T(n, 110) - T(n, 10)) / 100, which cancels the per-solve work (allocation, the first sweep,

@@ -39,7 +39,7 @@ std::vector<std::string> split(const std::string& text) {
 
 std::string cell(const Solver& solver, const OtProblem& problem, double time_limit_s,
                  double reference_objective) {
-  if (problem.C.size() > solver.capabilities().max_entries) return "-";
+  if (!solver.capabilities().takes_size(problem.rows(), problem.cols())) return "-";
   SolverOptions options;
   options.tol = 1e-9;
   options.max_iter = 1'000'000;

@@ -141,6 +141,7 @@ TEST(UnbalancedSolvers, AgreeOnRandomProblems) {
     for (const std::string& name : unbalanced_solvers()) {
       SCOPED_TRACE(name + " on " + std::to_string(c.n) + "x" + std::to_string(c.m) + " reg " +
                    std::to_string(c.reg) + " reg_m " + std::to_string(c.reg_m));
+      if (!SolverRegistry::instance().find(name)->capabilities().takes_size(p.rows(), p.cols())) continue;
       const OtResult result = SolverRegistry::instance().solve(name, p);
       const double objective_gap = std::abs(result.evaluation->objective -
                                             reference.evaluation->objective) /

@@ -36,6 +36,7 @@ Expectation expectation_for(const std::string& solver) {
       // resolved to the barrier's accuracy, so their log-stationarity is not promised.
       {"ipopt_uot", {100.0, kInf}},
       {"newton_cholmod", {1.0, 1e-8, 0.0, false, true}},
+      {"newton_dense", {1.0, 1e-8, 0.0, false, true}},
       {"auto", {1.0, 1e-8, 0.0, false, true}},
       {"nlopt_dual", {1.0, 1e-8, 0.0, true}},
       {"ceres_dual", {1.0, 1e-8, 0.0, true}},
@@ -91,6 +92,11 @@ TEST_P(SolverSuite, SharedFixtures) {
       EXPECT_EQ(result.status, Status::kInvalidInput);
       EXPECT_TRUE(result.message.rfind("reg", 0) == 0) << result.message;
       EXPECT_EQ(result.plan.size(), 0);
+      continue;
+    }
+    if (!s->capabilities().takes_size(fixture.problem.rows(), fixture.problem.cols())) {
+      EXPECT_EQ(result.status, Status::kInvalidInput);
+      EXPECT_EQ(result.message.rfind("C: ", 0), 0u) << result.message;
       continue;
     }
     ++solved;
@@ -155,7 +161,7 @@ TEST_P(SolverSuite, RandomShapesMeetTheSharedConditions) {
          {ProblemClass::kUnbalancedEntropic, ProblemClass::kBalancedEntropic,
           ProblemClass::kBalancedExact}) {
       if (!s->capabilities().accepts(problem_class)) continue;
-      if (shape.n * shape.m > s->capabilities().max_entries) continue;
+      if (!s->capabilities().takes_size(shape.n, shape.m)) continue;
       // Ipopt's interior point at 300 x 200 takes tens of seconds: the suite stays fast.
       if (shape.n * shape.m > 20000 && !std::isfinite(expect.residual_tolerance)) continue;
       const double reg = problem_class == ProblemClass::kBalancedExact ? 0.0 : 0.05;
@@ -211,7 +217,7 @@ TEST_P(SolverSuite, HardProblems) {
   for (size_t k = 0; k < problems.size(); k += kStride) {
     const NamedProblem& hard = problems[k];
     if (!s->capabilities().accepts(ProblemClass::kBalancedEntropic) ||
-        hard.problem.C.size() > s->capabilities().max_entries) {
+        !s->capabilities().takes_size(hard.problem.rows(), hard.problem.cols())) {
       continue;
     }
     SCOPED_TRACE(hard.name);

@@ -104,7 +104,7 @@ TEST_P(Stress, EveryResultIsUsableOrHonest) {
     const auto problem_class = c.problem.classify(&error);
     ASSERT_TRUE(problem_class.has_value()) << c.name << ": " << error;
     if (!caps.accepts(*problem_class)) continue;
-    if (c.problem.C.size() > caps.max_entries) {
+    if (!caps.takes_size(c.problem.rows(), c.problem.cols())) {
       std::printf("[ skipped  ] %s on %s: above its max_entries %lld\n", GetParam().c_str(),
                   c.name.c_str(), static_cast<long long>(caps.max_entries));
       ++skipped;

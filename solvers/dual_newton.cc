@@ -1,0 +1,210 @@
+#include "solvers/dual_newton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "solvers/entropic_dual.h"
+#include "solvers/number_text.h"
+
+namespace hipbot::solvers {
+
+using Eigen::Index;
+
+std::vector<OptionSpec> NewtonSettings::specs(bool with_truncation) {
+  std::vector<OptionSpec> specs;
+  if (with_truncation) {
+    specs.push_back({"truncation", "0",
+                     "drop Hessian entries P_ij < truncation * sqrt(H_ii H_jj) (direction only)"});
+  }
+  specs.push_back({"armijo", "1e-4", "sufficient-decrease constant of the backtracking line search"});
+  specs.push_back({"max_backtracks", "60", "step halvings before the line search gives up"});
+  specs.push_back({"initial_sweeps", "1",
+                   "block-coordinate (Sinkhorn) sweeps that make the start, without warm start"});
+  return specs;
+}
+
+NewtonSettings NewtonSettings::read(BackendOptionReader& reader, bool with_truncation) {
+  NewtonSettings s;
+  if (with_truncation) s.truncation = reader.number("truncation", s.truncation, -1e-300, 1.0);
+  s.armijo = reader.number("armijo", s.armijo, 0.0, 0.5);
+  s.max_backtracks = reader.integer("max_backtracks", s.max_backtracks, 1, 1000);
+  s.initial_sweeps = reader.integer("initial_sweeps", s.initial_sweeps, 1, 1'000'000);
+  return s;
+}
+
+void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options,
+                          const SolveClock& clock, const NewtonSettings& settings,
+                          NewtonSystem& system, OtResult& result) {
+  EntropicDual dual(problem);
+  DualProgress progress(dual, options, clock, result);
+  const Index size = dual.size();
+  const Index unknowns = dual.balanced() ? size - 1 : size;  // balanced: v_{m-1} pinned
+  Eigen::VectorXd x(size), trial(size), gradient(size), trial_gradient(size), diagonal, step;
+  dual.initial_point(x.data(), settings.initial_sweeps);
+  dual.translate_optimally(x.data());
+  double value = 0.0;
+  if (!dual.evaluate(x.data(), &value, gradient.data())) {
+    result.status = Status::kNumericalFailure;
+    result.message = "the initial dual point overflows";
+    return;
+  }
+  Index kept_entries = 0, total_entries = 0;
+  int iteration = 0;
+  // Steps that neither halved the best residual nor lowered J beyond its rounding: near the
+  // double-precision floor of the residual (about (reg_m / reg) * eps per unit of
+  // log-marginal, see README) steps are noise.
+  constexpr int kStepsWithoutProgress = 5;
+  constexpr int kMaxDampingRaises = 40;
+  constexpr double kDampingGrowth = 4.0;
+  int steps_without_progress = 0;
+  double best_residual = kInf;
+  bool made_progress = true;  // the last step lowered J by more than its rounding level
+  // The Levenberg-Marquardt shift of H's diagonal is damping_factor * |gradient|_inf (see
+  // newton_cholmod.h); 0 until a plain step fails.
+  double damping_factor = 0.0;
+  double last_step_s = -1.0;  // the last assemble + solve; < 0 before the first
+  int damped_steps = 0;
+  auto stop = [&](Status status, const std::string& why) {
+    result.status = status;
+    result.message = why + ", residual " + number_text(progress.last_residual(), 3) + " after " +
+                     std::to_string(iteration) + " Newton steps";
+  };
+  for (;; ++iteration) {
+    if (progress.stopping_test_holds(x.data(), iteration)) {
+      stop(Status::kConverged, "converged");
+      break;
+    }
+    if (progress.last_residual() < 0.5 * best_residual || made_progress) {
+      best_residual = std::min(best_residual, progress.last_residual());
+      steps_without_progress = 0;
+    } else if (++steps_without_progress >= kStepsWithoutProgress) {
+      stop(Status::kStalled, "the residual stopped decreasing (double-precision floor)");
+      break;
+    }
+    if (iteration >= options.max_iter) {
+      stop(Status::kIterationLimit, "iteration_limit");
+      break;
+    }
+    if (clock.expired()) {
+      stop(Status::kTimeLimit, "time_limit");
+      break;
+    }
+    dual.hessian_diagonal(x.data(), diagonal);
+    // J is recentred at x (value 0), so the line search compares changes computed to their own
+    // precision, and changes below the rounding level count as no change: otherwise rows with
+    // tiny plan entries, whose steps change J by less than its rounding, could never move.
+    // Recentring after assembling keeps the Hessian the one of the cached plan.
+    bool recentred = false;
+    std::string out_of_time;  // set when the next factorisation would not fit the time left
+    double noise = 0.0;  // J's rounding level at x
+    double trial_value = 0.0;
+    bool accepted = false, solved = false;
+    double step_length = 0.0;
+    for (int raise = 0;; ++raise) {
+      if (raise > 0) {
+        // Restore the cache at x (the line search overwrote it): recentred, x evaluates to the
+        // reference plan exactly.
+        dual.evaluate(x.data(), &value, trial_gradient.data());
+        damping_factor = damping_factor > 0.0 ? kDampingGrowth * damping_factor : 1.0;
+      }
+      const double damping =
+          damping_factor * gradient.head(unknowns).lpNorm<Eigen::Infinity>();
+      step = -gradient.head(unknowns);
+      double truncation = settings.truncation;
+      if (std::isfinite(options.time_limit_s)) {
+        const double predicted_s =
+            last_step_s >= 0.0 ? last_step_s
+                               : system.predicted_first_step_s(unknowns, dual.rows() * (unknowns - dual.rows()));
+        if (predicted_s > clock.remaining_s()) {
+          out_of_time = "time_limit: the next Newton step would take about " +
+                        number_text(predicted_s, 2) + " s (" + system.factorisation_name() + ", " +
+                        (last_step_s >= 0.0 ? "as long as the last" : "predicted from its size") +
+                        "), more than the " + number_text(std::max(0.0, clock.remaining_s()), 2) +
+                        " s left";
+          break;
+        }
+      }
+      const double step_start_s = clock.elapsed_s();
+      Index kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation, damping);
+      solved = kept >= 0 && system.solve(step);
+      last_step_s = clock.elapsed_s() - step_start_s;
+      if (!solved && truncation > 0.0) {
+        truncation = 0.0;
+        step = -gradient.head(unknowns);
+        kept = system.assemble(dual.plan(), diagonal, dual.scale(), unknowns, truncation, damping);
+        solved = kept >= 0 && system.solve(step);
+      }
+      if (solved) {
+        kept_entries += kept;
+        total_entries += dual.rows() * (unknowns - dual.rows());
+        if (!recentred && !dual.recentre(x.data())) {
+          stop(Status::kNumericalFailure, "the dual point overflows");
+          return;
+        }
+        if (!recentred) noise = dual.rounding_level();
+        recentred = true;
+        value = 0.0;
+        const double slope = gradient.head(unknowns).dot(step);
+        double t = 1.0;
+        for (int backtrack = 0; backtrack < settings.max_backtracks; ++backtrack, t *= 0.5) {
+          trial = x;
+          trial.head(unknowns) += t * step;
+          if (dual.evaluate(trial.data(), &trial_value, trial_gradient.data()) &&
+              trial_value <= value + settings.armijo * t * slope + noise + dual.rounding_level()) {
+            accepted = true;
+            step_length = t;
+            break;
+          }
+        }
+      }
+      if (accepted || raise >= kMaxDampingRaises) break;
+    }
+    if (!out_of_time.empty()) {
+      result.status = Status::kTimeLimit;
+      result.message = out_of_time + "; residual " + number_text(progress.last_residual(), 3) +
+                       " after " + std::to_string(iteration) + " Newton steps";
+      break;
+    }
+    if (!solved && !recentred) {
+      stop(Status::kNumericalFailure,
+           std::string(system.factorisation_name()) + " could not factorise the Newton system");
+      return;
+    }
+    if (!accepted) {
+      // Leave the dual's cache at x for finish().
+      dual.evaluate(x.data(), &value, gradient.data());
+      stop(Status::kStalled, "the line search made no progress (roundoff)");
+      break;
+    }
+    if (damping_factor > 0.0) {
+      if (step_length == 1.0) damping_factor /= kDampingGrowth;
+      ++damped_steps;
+    }
+    made_progress = trial_value < -(noise + dual.rounding_level());
+    x.swap(trial);
+    gradient.swap(trial_gradient);
+    value = trial_value;
+    if (!dual.balanced()) {
+      dual.translate_optimally(x.data());
+      if (!dual.evaluate(x.data(), &value, gradient.data())) {
+        stop(Status::kNumericalFailure, "the translated dual point overflows");
+        return;
+      }
+    }
+  }
+  result.iterations = iteration;
+  if (damped_steps > 0) {
+    result.message += "; " + std::to_string(damped_steps) + " damped (Levenberg-Marquardt) steps";
+  }
+  if (total_entries > 0 && settings.truncation > 0.0) {
+    result.message += "; Hessians kept " +
+                      number_text(100.0 * static_cast<double>(kept_entries) /
+                                      static_cast<double>(total_entries), 3) +
+                      "% of plan entries (truncation " + number_text(settings.truncation, 3) +
+                      "; objective and residual use all)";
+  }
+  progress.finish(x.data());
+}
+
+}  // namespace hipbot::solvers

@@ -1,0 +1,59 @@
+// Every interruptible backend keeps time_limit_s: it returns within 1.2 x the limit + 50 ms,
+// including phases it cannot interrupt (Ipopt's first iteration, a CHOLMOD factorisation), which
+// it predicts from the size and does not start when they would not fit. Run serially (ctest
+// RUN_SERIAL) so that the clock measures the solve; the sanitizer build, several times slower,
+// checks the statuses only.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "solvers/random_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace hipbot::solvers {
+namespace {
+
+class TimeLimit : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TimeLimit, IsKeptOnTheLargestProblemTheBackendTakes) {
+  const Solver* solver = SolverRegistry::instance().find(GetParam());
+  if (solver == nullptr) GTEST_SKIP() << GetParam() << " is not available in this build";
+  const Capabilities& caps = solver->capabilities();
+  if (!caps.interruptible) GTEST_SKIP() << GetParam() << " cannot be interrupted (documented)";
+  struct Case { Eigen::Index n; double limit_s; };
+  // The cases: ipopt_uot at 500 x 500 with 0.1 s, newton_cholmod at 2000 x 2000 with 0.5 s.
+  for (const Case c : {Case{2000, 0.5}, Case{500, 0.1}, Case{60, 0.05}}) {
+    const bool balanced = !caps.accepts(ProblemClass::kUnbalancedEntropic);
+    if (!caps.accepts(balanced ? ProblemClass::kBalancedEntropic : ProblemClass::kUnbalancedEntropic) ||
+        !caps.takes_size(c.n, c.n)) {
+      continue;
+    }
+    const OtProblem problem = random_points_problem(c.n, c.n, 0.01, balanced ? kInf : 1.0, 1);
+    SolverOptions options;
+    options.time_limit_s = c.limit_s;
+    options.max_iter = 1'000'000;
+    options.tol = 1e-14;  // out of reach: the limit, not convergence, ends the solve
+    const auto start = std::chrono::steady_clock::now();
+    const OtResult result = solver->solve(problem, options);
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    SCOPED_TRACE(std::to_string(c.n) + "x" + std::to_string(c.n) + ", limit " + std::to_string(c.limit_s) +
+                 " s: " + std::string(to_string(result.status)) + " in " + std::to_string(elapsed_s) +
+                 " s: " + result.message);
+    EXPECT_TRUE(result.status == Status::kTimeLimit || result.status == Status::kStalled ||
+                result.converged());
+    EXPECT_GT(result.plan.size(), 0) << "a stop on time returns the last iterate";
+#ifndef HIPBOT_SANITIZER_BUILD
+    EXPECT_LE(elapsed_s, 1.2 * c.limit_s + 0.05);
+#endif
+    std::printf("%s %ldx%ld, limit %.2f s: %s in %.3f s\n", GetParam().c_str(), static_cast<long>(c.n),
+                static_cast<long>(c.n), c.limit_s, std::string(to_string(result.status)).c_str(), elapsed_s);
+    break;  // the largest size the backend takes
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRegistered, TimeLimit,
+                         ::testing::ValuesIn(SolverRegistry::instance().names()),
+                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+
+}  // namespace
+}  // namespace hipbot::solvers
