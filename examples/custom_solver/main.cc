@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "kernel_sinkhorn.h"
 #include "solvers/objective.h"
@@ -60,7 +62,23 @@ int main() {
         "costs 10 / reg 1e-2: " + underflow.message);
   check(registry.solve("sinkhorn_balanced", hard).converged(), "sinkhorn_balanced on costs 10");
 
-  std::cout << "example_kernel_sinkhorn: " << checked << " shared fixtures, " << failures
+  // The hard-problem suite: converged, or an honest status (its kernel underflows on many).
+  // Every 4th problem at 0.25 s each keeps this example quick; hipbot's own suite runs them all.
+  int hard_converged = 0, hard_taken = 0;
+  SolverOptions hard_options = testing::hard_problem_options();
+  hard_options.time_limit_s = 0.25;
+  const std::vector<NamedProblem> hard_suite = hard_problems();
+  for (size_t k = 0; k < hard_suite.size(); k += 4) {
+    const NamedProblem& hard_problem = hard_suite[k];
+    ++hard_taken;
+    const OtResult r = mine.solve(hard_problem.problem, hard_options);
+    hard_converged += r.converged();
+    const std::string why = testing::dishonest_outcome(hard_problem.problem, hard_options, r);
+    check(why.empty(), hard_problem.name + ": " + why);
+  }
+
+  std::cout << "example_kernel_sinkhorn: " << hard_converged << " of " << hard_taken
+            << " hard problems converged; " << checked << " shared fixtures, " << failures
             << " failures; random 30x20 " << mine_result.message << " in " << mine_result.time_s * 1e3
             << " ms (sinkhorn_balanced " << builtin.time_s * 1e3 << " ms)\n";
   return failures == 0 ? 0 : 1;

@@ -155,10 +155,15 @@ inline SolverOptions hard_problem_options() {
 }
 
 // What every backend's answer on a hard problem must be: `converged` with the shared evaluator's
-// residual (the one SolverOptions::tol applies to) within tol, or a status that says it is not
-// (iteration_limit, stalled, time_limit) with a finite plan. Empty when that holds; else why not.
+// residual (the one SolverOptions::tol applies to) within tol, or a status that says it is not:
+// iteration_limit, stalled or time_limit with a finite plan, or numerical_failure without a plan
+// and with its reason. Empty when that holds; else why not.
 inline std::string dishonest_outcome(const OtProblem& problem, const SolverOptions& options,
                                      const OtResult& result) {
+  if (result.status == Status::kNumericalFailure && result.plan.size() == 0 &&
+      !result.message.empty()) {
+    return {};
+  }
   if (!result.evaluation || !result.plan.allFinite()) {
     return std::string(to_string(result.status)) + " without a finite plan: " + result.message;
   }
