@@ -1,7 +1,9 @@
 #include "solvers/auto_solver.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "solvers/newton_dense.h"
 #include "solvers/solver_registry.h"
 
 namespace hipbot::solvers {
@@ -29,7 +31,11 @@ std::string AutoSolver::choose(const OtProblem& problem, ProblemClass problem_cl
   }
   const bool small_and_sharp = problem.rows() >= 2 && problem.cols() >= 2 &&
                                problem.C.size() <= kNewtonMaxEntries && problem.reg <= kNewtonMaxReg;
-  return small_and_sharp && available("newton_cholmod") ? "newton_cholmod" : "sinkhorn_unbalanced";
+  if (!small_and_sharp) return "sinkhorn_unbalanced";
+  if (std::min(problem.rows(), problem.cols()) <= NewtonDenseSolver::kMaxSchur && available("newton_dense")) {
+    return "newton_dense";
+  }
+  return available("newton_cholmod") ? "newton_cholmod" : "sinkhorn_unbalanced";
 }
 
 namespace {

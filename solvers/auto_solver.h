@@ -13,9 +13,12 @@
 //   where 200 sweeps and a few Newton steps reach 1e-10; BENCHMARKS "auto's crossover"). The
 //   polish reads the common options only (its own keys go to sinkhorn_balanced);
 //   `iterations` is then sweeps plus Newton steps and the trace continues across both;
-// - unbalanced: newton_cholmod for problems of at least 2 rows and 2 columns, at most
+// - unbalanced: Newton for problems of at least 2 rows and 2 columns, at most
 //   kNewtonMaxEntries entries and reg <= kNewtonMaxReg (small problems at small reg, where
-//   Sinkhorn contracts slowly and Newton's per-step cost is small); sinkhorn_unbalanced otherwise.
+//   Sinkhorn contracts slowly and Newton's per-step cost is small): newton_dense when the short
+//   side is at most NewtonDenseSolver::kMaxSchur (16; the same steps with a dense Schur
+//   complement beat CHOLMOD's by 1.4x to 1.9x on every such cell of BENCHMARKS' table), else
+//   newton_cholmod; sinkhorn_unbalanced otherwise.
 // A backend that is not built in falls back to the Sinkhorn of the problem's class. Options go to
 // the chosen backend as they are (its own keys included); time_limit_s counts from auto's start.
 

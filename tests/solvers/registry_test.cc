@@ -64,7 +64,8 @@ TEST(Registry, AutoPicksByClassSizeAndRegAndSaysWhich) {
     const char* expected;
   };
   const Case cases[] = {
-      {random_uniform_problem(12, 2, 0.01, 1.0, 1), "newton_cholmod"},       // small, sharp
+      {random_uniform_problem(12, 2, 0.01, 1.0, 1), "newton_dense"},         // small, sharp
+      {random_uniform_problem(30, 30, 0.01, 1.0, 1), "newton_cholmod"},      // both sides > 16
       {random_uniform_problem(12, 2, 0.05, 1.0, 1), "sinkhorn_unbalanced"},  // HiPBOT's reg
       {random_uniform_problem(8, 1, 0.001, 1.0, 1), "sinkhorn_unbalanced"},  // one column
       {random_uniform_problem(100, 100, 0.001, 1.0, 1), "sinkhorn_unbalanced"},
