@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "solvers/entropic_dual.h"
 #include "solvers/number_text.h"
@@ -34,8 +35,15 @@ NewtonSettings NewtonSettings::read(BackendOptionReader& reader, bool with_trunc
 }
 
 void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options,
-                          const SolveClock& clock, const NewtonSettings& settings,
-                          NewtonSystem& system, OtResult& result) {
+                          const SolveClock& clock, std::string_view solver_name,
+                          bool with_truncation, NewtonSystem& system, OtResult& result) {
+  BackendOptionReader reader(options, solver_name);
+  const NewtonSettings settings = NewtonSettings::read(reader, with_truncation);
+  if (std::string error = reader.finish(); !error.empty()) {
+    result.status = Status::kInvalidInput;
+    result.message = std::move(error);
+    return;
+  }
   EntropicDual dual(problem);
   DualProgress progress(dual, options, clock, result);
   const Index size = dual.size();
@@ -61,7 +69,7 @@ void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options
   double best_residual = kInf;
   bool made_progress = true;  // the last step lowered J by more than its rounding level
   // The Levenberg-Marquardt shift of H's diagonal is damping_factor * |gradient|_inf (see
-  // newton_cholmod.h); 0 until a plain step fails.
+  // dual_newton.h); 0 until a plain step fails.
   double damping_factor = 0.0;
   double last_step_s = -1.0;  // the last assemble + solve; < 0 before the first
   int damped_steps = 0;

@@ -31,6 +31,7 @@
 // with `stalled` and the residual reached.
 
 #include <Eigen/Core>
+#include <string_view>
 #include <vector>
 
 #include "solvers/ot_problem.h"
@@ -76,9 +77,11 @@ class NewtonSystem {
   }
 };
 
-// The iteration of the header comment on a validated entropic problem with positive masses.
+// Reads the backend options of `solver_name` (NewtonSettings; a bad key makes the result
+// invalid_input naming it) and runs the iteration of the header comment on a validated entropic
+// problem with positive masses.
 void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options,
-                          const SolveClock& clock, const NewtonSettings& settings,
-                          NewtonSystem& system, OtResult& result);
+                          const SolveClock& clock, std::string_view solver_name,
+                          bool with_truncation, NewtonSystem& system, OtResult& result);
 
 }  // namespace hipbot::solvers

@@ -254,10 +254,11 @@ void IpoptUotSolver::do_solve(const OtProblem& problem, const SolverOptions& opt
   const std::string mu_strategy = reader.choice("mu_strategy", "adaptive", {"adaptive", "monotone"});
   if (!accept_backend_options(reader, result)) return;
   const double shift = problem.C.minCoeff();
-  if (predicted_first_iteration_s(problem) > clock.remaining_s()) {
+  if (const double first_iteration_s = predicted_first_iteration_s(problem);
+      first_iteration_s > clock.remaining_s()) {
     result.status = Status::kTimeLimit;
     result.message = "time_limit: Ipopt's first iteration would take about " +
-                     number_text(predicted_first_iteration_s(problem), 2) +
+                     number_text(first_iteration_s, 2) +
                      " s (predicted from the size; it cannot be interrupted), more than the " +
                      number_text(std::max(0.0, clock.remaining_s()), 2) +
                      " s left; the plan is the starting point";

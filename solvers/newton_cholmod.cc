@@ -145,11 +145,8 @@ NewtonCholmodSolver::NewtonCholmodSolver()
 
 void NewtonCholmodSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
                                    const SolveClock& clock, OtResult& result) const {
-  BackendOptionReader reader(options, name());
-  const NewtonSettings settings = NewtonSettings::read(reader, /*with_truncation=*/true);
-  if (!accept_backend_options(reader, result)) return;
   CholmodSystem system;
-  solve_by_dual_newton(problem, options, clock, settings, system, result);
+  solve_by_dual_newton(problem, options, clock, name(), /*with_truncation=*/true, system, result);
 }
 
 }  // namespace hipbot::solvers

@@ -1,8 +1,6 @@
 #include "solvers/newton_dense.h"
 
 #include <Eigen/Cholesky>
-#include <algorithm>
-#include <string>
 
 #include "solvers/dual_newton.h"
 
@@ -106,11 +104,8 @@ NewtonDenseSolver::NewtonDenseSolver()
 
 void NewtonDenseSolver::do_solve(const OtProblem& problem, const SolverOptions& options,
                                  const SolveClock& clock, OtResult& result) const {
-  BackendOptionReader reader(options, name());
-  const NewtonSettings settings = NewtonSettings::read(reader, /*with_truncation=*/false);
-  if (!accept_backend_options(reader, result)) return;
   DenseSchurSystem system;
-  solve_by_dual_newton(problem, options, clock, settings, system, result);
+  solve_by_dual_newton(problem, options, clock, name(), /*with_truncation=*/false, system, result);
 }
 
 }  // namespace hipbot::solvers

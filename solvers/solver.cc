@@ -99,7 +99,7 @@ bool Capabilities::accepts(ProblemClass problem_class) const {
 
 SolveClock::SolveClock(double time_limit_s, double reserve_s)
     : start_(Clock::now()),
-      time_limit_s_(time_limit_s - reserve_s),
+      deadline_s_(time_limit_s - reserve_s),
       has_limit_(std::isfinite(time_limit_s)) {}
 
 double SolveClock::elapsed_s() const {

@@ -53,13 +53,13 @@ class SolveClock {
   explicit SolveClock(double time_limit_s, double reserve_s = 0.0);
   double elapsed_s() const;
   // Cheap when there is no limit: no clock read.
-  bool expired() const { return has_limit_ && elapsed_s() > time_limit_s_; }
+  bool expired() const { return has_limit_ && elapsed_s() > deadline_s_; }
   // The time left of the budget; inf when there is none.
-  double remaining_s() const { return has_limit_ ? time_limit_s_ - elapsed_s() : kInf; }
+  double remaining_s() const { return has_limit_ ? deadline_s_ - elapsed_s() : kInf; }
 
  private:
   Clock::time_point start_;
-  double time_limit_s_;
+  double deadline_s_;  // time_limit_s - reserve_s, since start_
   bool has_limit_;
 };
 

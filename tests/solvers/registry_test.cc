@@ -126,6 +126,21 @@ TEST(Registry, AutoPolishesSlowBalancedSinkhornWithNewton) {
   EXPECT_EQ(unpolished.message.rfind("auto used sinkhorn_balanced: ", 0), 0u) << unpolished.message;
 }
 
+// newton_dense's refusals name the field: its size limit (Capabilities::max_short_side) and the
+// CHOLMOD-only option it does not read.
+TEST(Registry, NewtonDenseRefusesWhatItCannotTakeByName) {
+  const SolverRegistry& registry = SolverRegistry::instance();
+  const OtResult too_wide = registry.solve("newton_dense", random_uniform_problem(17, 17, 0.05, 1.0, 1));
+  EXPECT_EQ(too_wide.status, Status::kInvalidInput);
+  EXPECT_EQ(too_wide.message, "C: newton_dense takes at most 16 rows or columns (got 17 x 17)");
+  EXPECT_TRUE(registry.solve("newton_dense", random_uniform_problem(40, 16, 0.05, 1.0, 1)).converged());
+  SolverOptions truncated;
+  truncated.backend["truncation"] = 0.1;
+  const OtResult refused = registry.solve("newton_dense", random_uniform_problem(12, 2, 0.05, 1.0, 1), truncated);
+  EXPECT_EQ(refused.status, Status::kInvalidInput);
+  EXPECT_EQ(refused.message.rfind("options.truncation: ", 0), 0u) << refused.message;
+}
+
 // A deliberately plain solver: the closed form of n x 1 problems.
 class ColumnClosedForm final : public Solver {
  public:

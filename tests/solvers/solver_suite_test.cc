@@ -54,10 +54,7 @@ bool status_is_acceptable(const Expectation& expect, const OtProblem& problem,
                           const OtResult& result) {
   if (result.converged()) return true;
   if (result.status == Status::kStalled && result.evaluation) {
-    // The residual SolverOptions::tol applies to.
-    const double residual = problem.balanced()
-                                ? result.evaluation->marginal_residual
-                                : result.evaluation->optimality_residual.value_or(kInf);
+    const double residual = tol_residual(problem, *result.evaluation);
     const double factor = SolverRegistry::instance().find(result.solver)->capabilities().may_stall_within;
     return residual <= factor * SolverOptions{}.tol;
   }
