@@ -1,6 +1,5 @@
 # hipbot::blending — the generic layer, naming no world: the planning problem, blenders (RMPflow,
-# HiPBOT, HiPBI, NLopt black box), the agents' combination, the controller loop, threading.
-find_package(Threads REQUIRED)
+# HiPBOT, HiPBI, NLopt black box), the agents' combination, the controller loop.
 hipbot_module(blending
   SOURCES
     agent_blend.cc
@@ -11,8 +10,7 @@ hipbot_module(blending
     ot_blender.cc
     cem_blender.cc
     control_loop.cc
-    thread_pool.cc
-  PUBLIC_DEPS hipbot::experts hipbot::solvers Threads::Threads nlohmann_json::nlohmann_json
+  PUBLIC_DEPS hipbot::experts hipbot::solvers nlohmann_json::nlohmann_json
 )
 if(HIPBOT_HAVE_NLOPT)
   target_sources(hipbot_blending PRIVATE blackbox_blender.cc)

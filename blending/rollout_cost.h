@@ -16,7 +16,7 @@
 #include <functional>
 #include <memory>
 
-#include "blending/thread_pool.h"
+#include "solvers/thread_pool.h"
 
 namespace hipbot::blending {
 
@@ -42,7 +42,7 @@ class StepCost {
 class RolloutRunner {
  public:
   explicit RolloutRunner(int threads) {
-    if (threads > 1) pool_ = std::make_unique<ThreadPool>(threads);
+    if (threads > 1) pool_ = std::make_unique<solvers::ThreadPool>(threads);
   }
 
   // C(i, j) = rollout(i, j); 0 x 0 when a rollout was cut by the planning clock (returned +inf).
@@ -59,7 +59,7 @@ class RolloutRunner {
   }
 
  private:
-  std::unique_ptr<ThreadPool> pool_;  // only with threads > 1
+  std::unique_ptr<solvers::ThreadPool> pool_;  // only with threads > 1
 };
 
 }  // namespace hipbot::blending

@@ -3,7 +3,7 @@
 
 Run with /usr/bin/python3 (Debian's numpy and POT). For each problem it prints hipbot's time (the
 solver's own time_s, fastest of --repeat solves, via `hipbot solve`), POT's time (fastest of the
-same number of calls, timed around the call), their ratio, and the largest plan difference
+same number of calls, timed around the call), the speed-up POT / hipbot, and the largest plan difference
 relative to the plan's mass.
 
 POT is run to a comparable accuracy: numItermax large and stopThr 1e-12 on its relative change
@@ -38,9 +38,11 @@ def points_problem(n, m, rng):
     return C / C.max(), a / a.sum(), b / b.sum()
 
 
-def hipbot_solve(binary, C, a, b, reg, reg_m, solver, repeat):
+def hipbot_solve(binary, C, a, b, reg, reg_m, solver, repeat, threads):
     request = {"C": C.tolist(), "a": a.tolist(), "b": b.tolist(), "solver": solver,
                "options": {"tol": 1e-9, "max_iter": 100000}}
+    if threads > 1:
+        request["options"]["threads"] = threads
     if reg > 0:
         request["reg"] = reg
     if reg_m is not None:
@@ -75,35 +77,39 @@ def main():
     args = parser.parse_args()
     rng = np.random.default_rng(args.seed)
 
+    # (name, problem, reg, reg_m, hipbot solver, POT call, repeats, hipbot thread counts)
     cases = [
         ("uniform 8x1 reg 0.05 reg_m 1", uniform_problem(8, 1, rng), 0.05, 1.0,
-         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 2000),
+         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 2000, [1]),
         ("uniform 12x2 reg 0.05 reg_m 1", uniform_problem(12, 2, rng), 0.05, 1.0,
-         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 2000),
+         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 2000, [1]),
         ("points 100x100 reg 0.05 reg_m 1", points_problem(100, 100, rng), 0.05, 1.0,
-         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 20),
+         "sinkhorn_unbalanced", "sinkhorn_unbalanced", 20, [1]),
         ("points 100x100 balanced reg 0.05", points_problem(100, 100, rng), 0.05, "inf",
-         "sinkhorn_balanced", "sinkhorn_log", 20),
-        ("points 100x100 exact", points_problem(100, 100, rng), 0.0, None, "exact_lp", "emd", 20),
+         "sinkhorn_balanced", "sinkhorn_log", 20, [1]),
+        ("points 100x100 exact", points_problem(100, 100, rng), 0.0, None, "exact_lp", "emd", 20,
+         [1]),
     ]
     if args.large:
         cases += [
             ("points 1000x1000 reg 0.05 reg_m 1", points_problem(1000, 1000, rng), 0.05, 1.0,
-             "sinkhorn_unbalanced", "sinkhorn_unbalanced", 3),
+             "sinkhorn_unbalanced", "sinkhorn_unbalanced", 5, [1, 2]),
             ("points 1000x1000 exact", points_problem(1000, 1000, rng), 0.0, None, "exact_lp",
-             "emd", 3),
+             "emd", 3, [1]),
         ]
 
     print(f"POT {ot.__version__}, numpy {np.__version__}")
-    print("| problem | hipbot solver | status | sweeps | hipbot [ms] | POT call | POT [ms] | "
-          "hipbot / POT | max abs plan diff / mass |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for name, (C, a, b), reg, reg_m, ours, theirs, repeat in cases:
-        plan, our_time, status, sweeps = hipbot_solve(args.hipbot, C, a, b, reg, reg_m, ours, repeat)
+    print("| problem | hipbot solver | threads | status | sweeps | hipbot [ms] | POT call | POT [ms] | "
+          "POT / hipbot | max abs plan diff / mass |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name, (C, a, b), reg, reg_m, ours, theirs, repeat, thread_counts in cases:
         pot_plan, pot_time = pot_solve(theirs, C, a, b, reg, reg_m if reg_m != "inf" else None, repeat)
-        diff = np.abs(plan - pot_plan).max() / plan.sum()
-        print(f"| {name} | {ours} | {status} | {sweeps} | {our_time * 1e3:.4f} | ot.{theirs} | "
-              f"{pot_time * 1e3:.4f} | {our_time / pot_time:.3g} | {diff:.1e} |")
+        for threads in thread_counts:
+            plan, our_time, status, sweeps = hipbot_solve(args.hipbot, C, a, b, reg, reg_m, ours,
+                                                          repeat, threads)
+            diff = np.abs(plan - pot_plan).max() / plan.sum()
+            print(f"| {name} | {ours} | {threads} | {status} | {sweeps} | {our_time * 1e3:.4f} | "
+                  f"ot.{theirs} | {pot_time * 1e3:.4f} | {pot_time / our_time:.3g} | {diff:.1e} |")
     return 0
 
 

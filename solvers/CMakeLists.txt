@@ -1,5 +1,6 @@
 # hipbot::solvers — OT problems, the shared evaluator, the solver interface, registry, backends.
 # Knows matrices and optimisation only.
+find_package(Threads REQUIRED)
 hipbot_module(solvers SOURCES
   status.cc
   ot_problem.cc
@@ -16,6 +17,8 @@ hipbot_module(solvers SOURCES
   auto_solver.cc
   dual_newton.cc
   newton_dense.cc
+  thread_pool.cc
+  PUBLIC_DEPS Threads::Threads
 )
 
 # A backend whose package was found: its source, its libraries, and HIPBOT_HAVE_<flag> for

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "solvers/number_text.h"
 #include "solvers/safe_exp.h"
+#include "solvers/thread_pool.h"
 
 namespace hipbot::solvers {
 namespace {
@@ -56,6 +59,13 @@ constexpr Eigen::Index kKernelMinEntries = 4096;
 // Largest |f - fa| / eps (log of a scaling) before K is rebuilt; e^30 ~ 1e13 keeps every
 // matrix-vector product far from overflow.
 constexpr double kAbsorbLog = 30.0;
+// The kernel-domain work is cut into fixed blocks (columns of K, for K v, K^T u and the builds of K
+// and of the plan), whatever the number of threads: each block's arithmetic is the
+// same whichever thread runs it, so results do not depend on "threads".
+constexpr Eigen::Index kColBlock = 256;
+int block_count(Eigen::Index size, Eigen::Index block) {
+  return static_cast<int>((size + block - 1) / block);
+}
 
 // One solve: workspace allocated once, sweeps allocate nothing.
 class LogDomainScaling {
@@ -77,6 +87,7 @@ class LogDomainScaling {
         t_(problem.cols()),
         buf_n_(problem.rows()),
         buf_m_(problem.cols()) {
+    if (use_kernel_ && settings.threads > 1) pool_.emplace(settings.threads);
     if (problem.warm_start) {
       f_ = problem.warm_start->f;
       g_ = problem.warm_start->g;
@@ -86,12 +97,20 @@ class LogDomainScaling {
     }
     if (use_kernel_) {
       K_.resize(problem.rows(), problem.cols());
+      partial_sums_.resize(problem.rows(), block_count(problem.cols(), kColBlock));
     } else {
       Ct_ = problem.C.transpose();
     }
     if (options.trace) result.trace.reserve(std::min(options.max_iter, 100000));
   }
 
+ private:
+  // Entries of column j of the plan at the current potentials.
+  auto plan_column(Index j, double inv_eps) const {
+    return exp_or_zero((f_.array() + g_[j] - C_.col(j).array()) * inv_eps);
+  }
+
+ public:
   void run() {
     const double reg = problem_.reg;
     bool finished = false;
@@ -112,13 +131,17 @@ class LogDomainScaling {
     result_.potentials = Potentials{f_, g_};
     // The plan takes over the n x m workspace (K or C^T): one large allocation less per solve,
     // which for big problems saves thousands of page faults.
-    MatrixXd& plan = use_kernel_ ? K_ : Ct_;
-    plan.resize(problem_.rows(), problem_.cols());  // same size: the buffer is kept
+    if (use_kernel_) {
+      form_plan_from_kernel(1.0 / reg);
+      result_.plan = std::move(K_);
+      return;
+    }
+    Ct_.resize(problem_.rows(), problem_.cols());  // same size: the buffer is kept
     const double inv_eps = 1.0 / reg;
     for (Index j = 0; j < C_.cols(); ++j) {
-      plan.col(j).array() = exp_or_zero((f_.array() + g_[j] - C_.col(j).array()) * inv_eps);
+      Ct_.col(j).array() = plan_column(j, inv_eps);
     }
-    result_.plan = std::move(plan);
+    result_.plan = std::move(Ct_);
   }
 
  private:
@@ -139,6 +162,8 @@ class LogDomainScaling {
     best_residual_iteration_ = iterations_;
     bool t_current = false;  // t_ holds the column log-sums of the current (f, g) at this eps
     if (kernel_eps_inv_ != inv_eps) kernel_ready_ = false;  // K was built for another stage
+    // K from the starting potentials, so that the first sweep is matrix-vector products too.
+    if (use_kernel_) maintain_kernel(inv_eps);
 
     while (iterations_ < options_.max_iter) {
       row_log_sums(inv_eps);  // s_i = LSE_j((g_j - C_ij) / eps)
@@ -175,6 +200,45 @@ class LogDomainScaling {
     return verdict != Verdict::kFinished;
   }
 
+  // K_ij e^{(f_i - fa_i)/eps} e^{(g_j - ga_j)/eps} is the plan entry: n + m exponentials instead
+  // of n m. The two scalings are below e^kAbsorbLog each, so a product above kProductExact comes
+  // from an entry of K far above the range where the vectorised exp clamps underflows (e^-709);
+  // smaller entries are computed directly, and exactly 0 below DBL_MIN as everywhere else.
+  void form_plan_from_kernel(double inv_eps) {
+    const int blocks = block_count(C_.cols(), kColBlock);
+    if (!kernel_ready_ || kernel_eps_inv_ != inv_eps) {
+      for_blocks(blocks, [&](int block) {
+        for (Index j = block * kColBlock; j < std::min(C_.cols(), (block + 1) * kColBlock); ++j) {
+          K_.col(j).array() = plan_column(j, inv_eps);
+        }
+      });
+      return;
+    }
+    constexpr double kProductExact = 1e-250;
+    buf_n_.array() = ((f_ - fa_).array() * inv_eps).exp();
+    buf_m_.array() = ((g_ - ga_).array() * inv_eps).exp();
+    for_blocks(blocks, [&](int block) {
+      for (Index j = block * kColBlock; j < std::min(C_.cols(), (block + 1) * kColBlock); ++j) {
+        K_.col(j).array() *= buf_n_.array() * buf_m_[j];
+        if (K_.col(j).minCoeff() >= kProductExact) continue;
+        for (Index i = 0; i < C_.rows(); ++i) {
+          if (K_(i, j) >= kProductExact) continue;
+          const double x = (f_[i] + g_[j] - C_(i, j)) * inv_eps;
+          K_(i, j) = x < kLogSmallestNormal ? 0.0 : std::exp(x);
+        }
+      }
+    });
+  }
+
+  template <typename Task>
+  void for_blocks(int count, Task&& task) {
+    if (pool_) {
+      pool_->parallel_for(count, std::ref(task));  // a reference: no allocation per call
+    } else {
+      for (int k = 0; k < count; ++k) task(k);
+    }
+  }
+
   enum class Verdict { kContinue, kStageDone, kFinished };
   // The stopping test on the current potentials (s_ and t_ up to date at eps).
   Verdict judge(double eps, double inv_eps, double tol, bool final_stage) {
@@ -206,7 +270,14 @@ class LogDomainScaling {
     }
     if (kernel_ready_) {
       buf_m_.array() = ((g_ - ga_).array() * inv_eps).exp();
-      s_.noalias() = K_ * buf_m_;
+      // Column blocks read K contiguously; their partial sums are added in block order.
+      for_blocks(block_count(K_.cols(), kColBlock), [&](int block) {
+        const Index first = block * kColBlock;
+        const Index cols = std::min(kColBlock, K_.cols() - first);
+        partial_sums_.col(block).noalias() =
+            K_.middleCols(first, cols) * buf_m_.segment(first, cols);
+      });
+      s_ = partial_sums_.rowwise().sum();
       if (sums_usable(s_)) {
         s_.array() = s_.array().log() - fa_.array() * inv_eps;
         return;
@@ -220,7 +291,11 @@ class LogDomainScaling {
   void column_log_sums(double inv_eps) {
     if (use_kernel_ && kernel_ready_) {
       buf_n_.array() = ((f_ - fa_).array() * inv_eps).exp();
-      t_.noalias() = K_.transpose() * buf_n_;
+      for_blocks(block_count(K_.cols(), kColBlock), [&](int block) {
+        const Index first = block * kColBlock;
+        const Index cols = std::min(kColBlock, K_.cols() - first);
+        t_.segment(first, cols).noalias() = K_.middleCols(first, cols).transpose() * buf_n_;
+      });
       if (sums_usable(t_)) {
         t_.array() = t_.array().log() - ga_.array() * inv_eps;
         return;
@@ -243,9 +318,11 @@ class LogDomainScaling {
     }
     fa_ = f_;
     ga_ = g_;
-    for (Index j = 0; j < C_.cols(); ++j) {
-      K_.col(j).array() = ((fa_.array() + ga_[j] - C_.col(j).array()) * inv_eps).exp();
-    }
+    for_blocks(block_count(C_.cols(), kColBlock), [&](int block) {
+      for (Index j = block * kColBlock; j < std::min(C_.cols(), (block + 1) * kColBlock); ++j) {
+        K_.col(j).array() = ((fa_.array() + ga_[j] - C_.col(j).array()) * inv_eps).exp();
+      }
+    });
     kernel_eps_inv_ = inv_eps;
     kernel_ready_ = true;
     ++absorptions_;
@@ -307,6 +384,8 @@ class LogDomainScaling {
   const MatrixXd& C_;
   MatrixXd Ct_;  // log domain: C^T, so that both sweeps read contiguous columns
   MatrixXd K_;   // kernel domain: exp((fa + ga - C) / eps)
+  MatrixXd partial_sums_;  // kernel domain: column block k's share of K v in column k
+  std::optional<ThreadPool> pool_;  // kernel domain with threads > 1
   VectorXd fa_, ga_;
   double kernel_eps_inv_ = 0.0;
   bool kernel_ready_ = false;
@@ -345,6 +424,8 @@ std::vector<OptionSpec> SinkhornSettings::specs(bool unbalanced) {
   }
   specs.push_back({"domain", "auto",
                    "log, kernel, or auto (kernel from 4096 entries): where sweeps are computed"});
+  specs.push_back({"threads", "1",
+                   "threads for the kernel-domain sweeps; the plan is the same for any number"});
   specs.push_back({"epsilon_scaling", "false", "solve a decreasing sequence of reg first"});
   specs.push_back({"epsilon_start", "0", "first stage's reg; 0 = max(C) - min(C)"});
   specs.push_back({"epsilon_decay", "0.5", "ratio of consecutive stages' reg, in (0, 1)"});
@@ -356,6 +437,7 @@ SinkhornSettings SinkhornSettings::read(BackendOptionReader& reader, bool unbala
   SinkhornSettings s;
   if (unbalanced) s.translation_invariant = reader.flag("translation_invariant", true);
   s.domain = reader.choice("domain", s.domain, {"auto", "log", "kernel"});
+  s.threads = reader.integer("threads", s.threads, 1, 256);
   s.epsilon_scaling = reader.flag("epsilon_scaling", s.epsilon_scaling);
   s.epsilon_start = reader.number("epsilon_start", s.epsilon_start, -1e-300, kInf);
   s.epsilon_decay = reader.number("epsilon_decay", s.epsilon_decay, 0.0, 0.999);

@@ -21,6 +21,10 @@
 // earlier sweep, so a half sweep reads K once instead of taking n m exponentials. K is rebuilt
 // when the scalings grow large, and a half sweep whose sums under- or overflow is redone in the
 // log domain, so the result never depends on exp(-C/reg) being representable.
+// K is built from the starting potentials before the first sweep, and the plan is formed from
+// K and the final scalings (n + m exponentials; entries too small for that product to be exact
+// are computed directly). Option "threads": the kernel-domain work is cut into fixed blocks of
+// columns that the threads share, so the plan does not depend on the number of threads.
 //
 // Epsilon scaling (option): solve a sequence reg_0 > reg_1 > ... > reg, each stage warm-started
 // from the previous potentials and stopped at a loose stage tolerance.
@@ -35,6 +39,7 @@ namespace hipbot::solvers {
 struct SinkhornSettings {
   bool translation_invariant = true;  // unbalanced only
   std::string domain = "auto";        // "log", "kernel", or "auto" (see sinkhorn.cc)
+  int threads = 1;                    // kernel domain: threads sharing each sweep's blocks
   bool epsilon_scaling = false;
   double epsilon_start = 0.0;         // first stage's reg; 0 = max(C) - min(C)
   double epsilon_decay = 0.5;         // ratio between consecutive stages, in (0, 1)

@@ -234,5 +234,45 @@ TEST(Sinkhorn, KernelAndLogDomainsAgree) {
   }
 }
 
+// The kernel-domain work is cut into fixed blocks whatever "threads" is, so the number of threads
+// changes nothing: the same sweeps, the same plan to the last bit (several column blocks, a last
+// partial one, balanced and unbalanced, and a kernel that underflows). A fixed number of sweeps.
+TEST(Sinkhorn, ThreadsChangeNothing) {
+  OtProblem underflow = random_points_problem(90, 600, 1e-3, 1.0, 21);
+  underflow.C *= 100.0;
+  const std::vector<OtProblem> problems = {random_points_problem(300, 700, 0.05, 1.0, 20),
+                                           random_points_problem(200, 530, 0.05, kInf, 22),
+                                           underflow};
+  for (const OtProblem& problem : problems) {
+    const char* name = problem.balanced() ? "sinkhorn_balanced" : "sinkhorn_unbalanced";
+    SolverOptions options;
+    options.tol = 1e-300;
+    options.max_iter = 60;
+    options.backend["domain"] = std::string("kernel");
+    const OtResult one = registry().solve(name, problem, options);
+    ASSERT_EQ(one.status, Status::kIterationLimit) << one.message;
+    for (const double threads : {2.0, 3.0}) {
+      SCOPED_TRACE(threads);
+      options.backend["threads"] = threads;
+      const OtResult many = registry().solve(name, problem, options);
+      EXPECT_EQ(many.status, one.status);
+      EXPECT_EQ(many.message, one.message);
+      EXPECT_TRUE(many.plan == one.plan) << "largest difference "
+                                         << (many.plan - one.plan).cwiseAbs().maxCoeff();
+    }
+  }
+}
+
+TEST(Sinkhorn, ThreadsOptionIsChecked) {
+  const OtProblem problem = random_points_problem(10, 10, 0.05, 1.0, 1);
+  for (const OptionValue& bad : {OptionValue(0.0), OptionValue(1.5), OptionValue(std::string("two"))}) {
+    SolverOptions options;
+    options.backend["threads"] = bad;
+    const OtResult result = registry().solve("sinkhorn_unbalanced", problem, options);
+    EXPECT_EQ(result.status, Status::kInvalidInput);
+    EXPECT_EQ(result.message.rfind("options.threads: ", 0), 0u) << result.message;
+  }
+}
+
 }  // namespace
 }  // namespace hipbot::solvers

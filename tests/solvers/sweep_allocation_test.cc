@@ -21,11 +21,12 @@ namespace hipbot::solvers {
 namespace {
 
 long allocations_of_solve(const char* solver, const OtProblem& problem, int sweeps,
-                          const std::string& domain) {
+                          const std::string& domain, int threads = 1) {
   SolverOptions options;
   options.max_iter = sweeps;
   options.tol = 1e-300;  // never met: exactly `sweeps` sweeps
   options.backend["domain"] = domain;
+  options.backend["threads"] = static_cast<double>(threads);
   const Solver* s = SolverRegistry::instance().find(solver);
   s->solve(problem, options);  // warm up lazily initialised state
   const long before = allocations.load();
@@ -45,6 +46,10 @@ TEST(SweepAllocation, NoAllocationPerSweep) {
     EXPECT_EQ(allocations_of_solve("sinkhorn_balanced", balanced, 5, domain),
               allocations_of_solve("sinkhorn_balanced", balanced, 50, domain));
   }
+  // Several column blocks shared by three threads: the pool's dispatch allocates nothing either.
+  const OtProblem wide = random_points_problem(40, 700, 0.05, 1.0, 4);
+  EXPECT_EQ(allocations_of_solve("sinkhorn_unbalanced", wide, 5, "kernel", 3),
+            allocations_of_solve("sinkhorn_unbalanced", wide, 50, "kernel", 3));
   EXPECT_GT(allocations_of_solve("sinkhorn_unbalanced", unbalanced, 5, "log"), 0)
       << "the counter must see the solve's own allocations";
 }

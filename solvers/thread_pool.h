@@ -1,6 +1,7 @@
 #pragma once
-// A fixed set of worker threads for independent rollouts. parallel_for blocks until every index
-// ran; results depend only on the index, so they are identical for any number of threads.
+// A fixed set of worker threads for independent tasks (rollouts, blocks of a Sinkhorn sweep).
+// parallel_for blocks until every index ran; when each task's result depends only on its index,
+// results are identical for any number of threads.
 
 #include <condition_variable>
 #include <functional>
@@ -8,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace hipbot::blending {
+namespace hipbot::solvers {
 
 class ThreadPool {
  public:
@@ -34,4 +35,4 @@ class ThreadPool {
   bool stopping_ = false;
 };
 
-}  // namespace hipbot::blending
+}  // namespace hipbot::solvers

@@ -1,6 +1,6 @@
-#include "blending/thread_pool.h"
+#include "solvers/thread_pool.h"
 
-namespace hipbot::blending {
+namespace hipbot::solvers {
 
 ThreadPool::ThreadPool(int threads) {
   for (int k = 1; k < threads; ++k) workers_.emplace_back([this] { work(); });
@@ -56,4 +56,4 @@ void ThreadPool::parallel_for(int count, const std::function<void(int)>& task) {
   task_ = nullptr;
 }
 
-}  // namespace hipbot::blending
+}  // namespace hipbot::solvers
