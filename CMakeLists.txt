@@ -12,6 +12,18 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(HipbotDependencies)
+include(HipbotPlugin)
+
+# hipbot's libraries are shared, so that the tool, the tests and every plugin loaded at run time
+# share one copy of each registry (a plugin linking static copies would see empty ones). The
+# build tree has the installed layout (lib/, share/hipbot/), and every RPATH is relative to the
+# binary, so an installed tree can be copied or moved as a whole.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH HIPBOT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/${HIPBOT_BIN_TO_LIB}")
+# The data folder, relative to the libraries' folder (blending/data_files.h).
+file(RELATIVE_PATH HIPBOT_LIB_TO_DATA ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/hipbot)
+set(HIPBOT_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/hipbot)
 
 # Binaries are built from source on the machine that runs them, so the native instruction set is
 # the default: Eigen's vectorised exp/log in the Sinkhorn kernels gains about 2x from AVX2/AVX-512.
@@ -38,6 +50,10 @@ endif()
 # Flags for hipbot's own targets only (never exported to consumers).
 function(hipbot_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Calls inside one of hipbot's shared libraries stay direct and inlinable, as in a static one.
+    target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  endif()
   if(HIPBOT_NATIVE_ARCH)
     target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
   endif()
@@ -47,7 +63,7 @@ endfunction()
 # headers included as "<name>/file.h" in the tree and once installed.
 function(hipbot_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  add_library(hipbot_${name} ${ARG_SOURCES})
+  add_library(hipbot_${name} SHARED ${ARG_SOURCES})
   add_library(hipbot::${name} ALIAS hipbot_${name})
   set_target_properties(hipbot_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(hipbot_${name} PUBLIC

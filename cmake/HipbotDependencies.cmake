@@ -14,6 +14,8 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(yaml-cpp 0.6 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
+# The plugins' content hash in the results' provenance (SHA-256, libcrypto).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 function(hipbot_backend_missing backend package)
   if(HIPBOT_REQUIRE_ALL_BACKENDS)

@@ -8,6 +8,17 @@ install(TARGETS hipbot_solvers hipbot_experts hipbot_blending hipbot_envs_planar
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS hipbot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The data folder (blending/data_files.h): the Panda model is installed by envs/panda; the run
+# defaults and the shipped experiment files, and the plot scripts with the module they import.
+set(HIPBOT_SHIPPED_SCRIPTS plot_sweep.py plot_tracking.py plot_trajectory.py reproduction.py results_rows.py)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hipbot/configs)
+list(TRANSFORM HIPBOT_SHIPPED_SCRIPTS PREPEND ${PROJECT_SOURCE_DIR}/scripts/ OUTPUT_VARIABLE _scripts)
+install(PROGRAMS ${_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/hipbot/scripts)
+# The build tree's data folder links to the same files in the source tree.
+file(MAKE_DIRECTORY ${HIPBOT_BUILD_DATA_DIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/experiments/configs ${HIPBOT_BUILD_DATA_DIR}/configs SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts ${HIPBOT_BUILD_DATA_DIR}/scripts SYMBOLIC)
+
 foreach(module solvers experts envs blending experiments)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hipbot/${module}
@@ -21,5 +32,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hipbotConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hipbotConfig.cmake ${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/HipbotPlugin.cmake
         DESTINATION ${HIPBOT_CMAKE_DIR})

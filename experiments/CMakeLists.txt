@@ -12,21 +12,13 @@ hipbot_module(experiments
     results_folder.cc
     provenance.cc
     sweep.cc
+    plugin_list.cc
+    plugin_loader.cc
   PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs
-  PRIVATE_DEPS yaml-cpp
+  PRIVATE_DEPS yaml-cpp ${CMAKE_DL_LIBS} OpenSSL::Crypto
 )
 # nlohmann's JSON is part of the sweep API (experiments/sweep.h).
 target_link_libraries(hipbot_experiments PUBLIC nlohmann_json::nlohmann_json)
-# The binary's version and commit, rewritten at every build when they changed (build_info.h):
-# `hipbot --version` and the results' meta.json name what the binary was built from.
-set(HIPBOT_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/hipbot_version.h)
-add_custom_target(hipbot_version_header
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
-          -DOUT=${HIPBOT_VERSION_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/HipbotVersion.cmake
-  BYPRODUCTS ${HIPBOT_VERSION_HEADER}
-  COMMENT "hipbot version and commit")
-add_dependencies(hipbot_experiments hipbot_version_header)
-target_include_directories(hipbot_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # How it was built, for the results' provenance (meta.json history): set at configure time, which
 # is when these change.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" hipbot_build_type_upper)

@@ -3,10 +3,13 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <exception>
 #include <iostream>
 #include <vector>
 
+#include "experiments/plugin_loader.h"
 #include "experiments/build_info.h"
 #include "experiments/cli/commands.h"
 #include "experiments/provenance.h"
@@ -22,6 +25,22 @@ int checked_stdout(int code) {
   return code == 0 ? 1 : code;
 }
 
+// The plugins of $HIPBOT_PLUGIN_PATH, then those of every --plugin PATH (or --plugin=PATH), loaded
+// before the command line is parsed so that any subcommand can name what they add.
+void load_plugins(int argc, char** argv) {
+  auto& loader = hipbot::experiments::PluginLoader::instance();
+  if (const char* folders = std::getenv("HIPBOT_PLUGIN_PATH")) loader.load_folders(folders);
+  const std::string flag = "--plugin";
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == flag && k + 1 < argc) {
+      loader.load(argv[++k]);
+    } else if (arg.rfind(flag + "=", 0) == 0) {
+      loader.load(arg.substr(flag.size() + 1));
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -30,8 +49,19 @@ int main(int argc, char** argv) {
   // process dying of SIGXFSZ with a file cut short.
   std::signal(SIGXFSZ, SIG_IGN);
   hipbot::experiments::set_command_line(argc, argv);
+  try {
+    load_plugins(argc, argv);
+  } catch (const hipbot::experiments::PluginError& error) {
+    std::cerr << error.what() << '\n';
+    return 2;
+  }
   CLI::App app{"hipbot: hierarchical policy blending as optimal transport"};
   app.require_subcommand(1);
+  // Accepted before or after the subcommand; loaded above.
+  std::vector<std::string> plugin_paths;
+  app.add_option("--plugin", plugin_paths, "load a plugin (a solver, blender or world library); repeatable")
+      ->type_name("PATH");
+  app.fallthrough();
   app.set_version_flag("--version", "hipbot " + hipbot::experiments::build_version() + " (commit " +
                                         hipbot::experiments::build_commit() + ")");
   const std::vector<Command> commands{

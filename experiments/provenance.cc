@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "experiments/build_info.h"
+#include "experiments/plugin_list.h"
 
 namespace hipbot::experiments {
 namespace {
@@ -71,7 +72,8 @@ nlohmann::json invocation_entry() {
           {"command_line", command_line()},
           {"host", host_name()},
           {"pid", static_cast<long long>(::getpid())},
-          {"machine", machine_description()}};
+          {"machine", machine_description()},
+          {"plugins", loaded_plugins_json()}};
 }
 
 }  // namespace hipbot::experiments

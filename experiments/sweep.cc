@@ -24,6 +24,7 @@
 
 #include "experiments/build_info.h"
 #include "experiments/output_files.h"
+#include "experiments/plugin_list.h"
 #include "experiments/provenance.h"
 #include "experiments/results_store.h"
 #include "experiments/config_tree.h"
@@ -82,10 +83,13 @@ std::string describe_params(const json& params, const std::string& prefix) {
   return out;
 }
 
-Experiment load_experiment(const std::string& yaml_text) {
-  const json root = parse_yaml_config(yaml_text, "experiment");
+Experiment load_experiment(const std::string& yaml_text, const std::string& path) {
+  json root = parse_yaml_config(yaml_text, "experiment");
+  const std::vector<std::string> plugins = take_listed_plugins(root, path);
   try {
-    return expand_experiment(root, yaml_text);
+    Experiment experiment = expand_experiment(root, yaml_text);
+    experiment.plugins = plugins;
+    return experiment;
   } catch (const json::exception& error) {
     // Episode keys are JSON: a string that is not UTF-8 cannot be one (found by fuzzing).
     throw ConfigError(std::string("experiment: a value cannot be an episode key: ") + error.what());
@@ -108,7 +112,7 @@ Experiment expand_experiment(const json& r, const std::string& yaml_text) {
   if (!r.is_object()) throw ConfigError("experiment: must be a mapping");
   for (const auto& [key, value] : r.items()) {
     if (key != "name" && key != "base" && key != "variants" && key != "grid" && key != "seeds") {
-      throw ConfigError(key + ": unknown key (known: base, grid, name, seeds, variants)");
+      throw ConfigError(key + ": unknown key (known: base, grid, name, plugins, seeds, variants)");
     }
   }
   Experiment experiment;
@@ -224,7 +228,7 @@ Experiment expand_experiment(const json& r, const std::string& yaml_text) {
 }  // namespace
 
 Experiment load_experiment_file(const std::string& path) {
-  return load_experiment(read_text(path, "config"));
+  return load_experiment(read_text(path, "config"), path);
 }
 
 Episode Experiment::episode(size_t index) const {

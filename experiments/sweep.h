@@ -41,6 +41,7 @@ struct ExperimentCell {
 struct Experiment {
   std::string name;
   std::string config_text;  // the file as given
+  std::vector<std::string> plugins;  // its `plugins:`, loaded, as resolved paths
   std::vector<ExperimentCell> cells;
   long long first_seed = 0, seed_count = 1;
 
@@ -51,7 +52,9 @@ struct Experiment {
 };
 
 // Throws ConfigError naming the key ("variants[1].cost.horizn: unknown key ...").
-Experiment load_experiment(const std::string& yaml_text);
+// The `plugins:` list (experiments/plugin_list.h) is loaded first, relative to the folder of
+// `path` (the file the text was read from).
+Experiment load_experiment(const std::string& yaml_text, const std::string& path = "experiment.yaml");
 Experiment load_experiment_file(const std::string& path);
 
 struct SweepOptions {

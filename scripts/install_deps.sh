@@ -14,6 +14,7 @@ packages=(
   nlohmann-json3-dev       # JSON problem and result format
   libyaml-cpp-dev          # experiment configs
   libcli11-dev             # command line
+  libssl-dev               # SHA-256 of plugins (libcrypto)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmarks
   python3-numpy python3-matplotlib python3-pot python3-yaml  # POT script, plots, reports

@@ -15,14 +15,14 @@ SolverRegistry& SolverRegistry::instance() {
   return *registry;
 }
 
-void SolverRegistry::add(std::unique_ptr<Solver> solver) {
+void SolverRegistry::add(std::unique_ptr<Solver> solver, std::string origin) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!solver) throw std::invalid_argument("SolverRegistry::add: null solver");
   if (lookup(solver->name()) != nullptr) {
     throw std::invalid_argument("SolverRegistry::add: a solver named '" + solver->name() +
                                 "' is already registered");
   }
-  entries_.push_back(Entry{solver->name(), solver.get(), {}});
+  entries_.push_back(Entry{solver->name(), solver.get(), {}, std::move(origin)});
   owned_.push_back(std::move(solver));
 }
 
@@ -32,7 +32,7 @@ void SolverRegistry::add_unavailable(std::string name, std::string reason) {
     throw std::invalid_argument("SolverRegistry::add_unavailable: '" + name +
                                 "' is already registered");
   }
-  entries_.push_back(Entry{std::move(name), nullptr, std::move(reason)});
+  entries_.push_back(Entry{std::move(name), nullptr, std::move(reason), "built-in"});
 }
 
 const SolverRegistry::Entry* SolverRegistry::lookup(std::string_view name) const {

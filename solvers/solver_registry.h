@@ -1,7 +1,8 @@
 #pragma once
 // Solvers by name. The built-in backends are registered on first use; a backend whose package
 // was missing at build time is listed as unavailable with the reason. Code outside hipbot adds
-// its own solvers at run time with add().
+// its own solvers at run time with add(), or from a plugin the stock tool loads
+// (blending/plugin.h); each entry says where it came from.
 
 #include <memory>
 #include <mutex>
@@ -19,6 +20,7 @@ class SolverRegistry {
     std::string name;
     const Solver* solver = nullptr;  // null when unavailable
     std::string unavailable_reason;
+    std::string origin;  // "built-in", or the path of the plugin that registered it
   };
 
   // The process-wide registry, with the built-in backends.
@@ -29,7 +31,7 @@ class SolverRegistry {
   SolverRegistry& operator=(const SolverRegistry&) = delete;
 
   // Throws std::invalid_argument when the name is already registered.
-  void add(std::unique_ptr<Solver> solver);
+  void add(std::unique_ptr<Solver> solver, std::string origin = "built-in");
   void add_unavailable(std::string name, std::string reason);
 
   // Null for unknown and for unavailable names. The pointer stays valid for the registry's life.

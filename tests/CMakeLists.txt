@@ -117,7 +117,7 @@ add_test(NAME cli_worlds_listing COMMAND ${HIPBOT_CLI} worlds --json)
 set_tests_properties(cli_worlds_listing PROPERTIES
   PASS_REGULAR_EXPRESSION "\"length_unit\":\"m\",\"name\":\"corridor\"")
 add_test(NAME cli_blenders_listing COMMAND ${HIPBOT_CLI} blenders --json)
-set_tests_properties(cli_blenders_listing PROPERTIES PASS_REGULAR_EXPRESSION "\"name\":\"rmpflow\",\"plans\":false")
+set_tests_properties(cli_blenders_listing PROPERTIES PASS_REGULAR_EXPRESSION "\"name\":\"rmpflow\",\"origin\":\"built-in\",\"plans\":false")
 
 # find_package(hipbot) from outside, against an installed copy. Not in the sanitizer build: the
 # consumer would need the sanitizer runtime too, and the plain build covers installation.
@@ -166,3 +166,33 @@ add_subdirectory(fuzz)
 add_test(NAME cited_paths_exist COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py
                                          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cited_paths_exist PROPERTIES PASS_REGULAR_EXPRESSION " 0 bad citations")
+
+# Plugins (experiments/plugin_loader.h): test plugins built here with the installed helper
+# (cmake/HipbotPlugin.cmake), loaded by the loader's test and by the stock tool. The working one
+# has a folder of its own (for $HIPBOT_PLUGIN_PATH), the refused ones another.
+foreach(plugin delegating_solver forged_key taken_name key_only)
+  hipbot_add_plugin(test_${plugin}_plugin SOURCES plugins/${plugin}_plugin.cc)
+  target_include_directories(test_${plugin}_plugin PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/plugins)
+  if(plugin STREQUAL "delegating_solver")
+    set(_folder good)
+  else()
+    set(_folder refused)
+  endif()
+  set_target_properties(test_${plugin}_plugin PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins/${_folder})
+endforeach()
+hipbot_test(plugin_loader_test plugins/plugin_loader_test.cc)
+target_link_libraries(plugin_loader_test PRIVATE hipbot::experiments)
+target_compile_definitions(plugin_loader_test PRIVATE
+  HIPBOT_TEST_GOOD_PLUGIN="$<TARGET_FILE:test_delegating_solver_plugin>"
+  HIPBOT_TEST_FORGED_PLUGIN="$<TARGET_FILE:test_forged_key_plugin>"
+  HIPBOT_TEST_TAKEN_PLUGIN="$<TARGET_FILE:test_taken_name_plugin>"
+  HIPBOT_TEST_KEY_ONLY_PLUGIN="$<TARGET_FILE:test_key_only_plugin>")
+add_dependencies(plugin_loader_test test_delegating_solver_plugin test_forged_key_plugin
+                 test_taken_name_plugin test_key_only_plugin)
+# The stock tool: --plugin before and after the subcommand, $HIPBOT_PLUGIN_PATH, a `plugins:`
+# list in a run file and an experiment file, and the refusals (exit code 2 with the reason).
+add_test(NAME cli_plugins
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/cli_plugins.sh ${HIPBOT_CLI}
+                 $<TARGET_FILE:test_delegating_solver_plugin> $<TARGET_FILE:test_forged_key_plugin>
+                 $<TARGET_FILE:test_taken_name_plugin>)

@@ -4,8 +4,8 @@ hipbot_module(envs_panda
   SOURCES model.cc kinematics.cc world.cc experts.cc rollout.cc episode.cc unit.cc
   PUBLIC_DEPS hipbot::blending hipbot::experts
   PRIVATE_DEPS yaml-cpp)
-# default_panda_model() reads the source tree's data file; an installed copy is in
-# share/hipbot/panda.yaml (load_panda_model takes any path).
-set_source_files_properties(model.cc PROPERTIES COMPILE_DEFINITIONS
-                            HIPBOT_PANDA_YAML="${CMAKE_CURRENT_SOURCE_DIR}/data/panda.yaml")
+# default_panda_model() reads panda.yaml from the data folder (blending/data_files.h): installed
+# to share/hipbot, linked there in the build tree.
 install(FILES data/panda.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/hipbot)
+file(MAKE_DIRECTORY ${HIPBOT_BUILD_DATA_DIR})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/data/panda.yaml ${HIPBOT_BUILD_DATA_DIR}/panda.yaml SYMBOLIC)

@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "blending/data_files.h"
+
 namespace hipbot::envs {
 namespace {
 
@@ -85,6 +87,6 @@ PandaModel load_panda_model(const std::string& path) {
   return model;
 }
 
-PandaModel default_panda_model() { return load_panda_model(HIPBOT_PANDA_YAML); }
+PandaModel default_panda_model() { return load_panda_model(blending::data_file("panda.yaml")); }
 
 }  // namespace hipbot::envs

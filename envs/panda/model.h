@@ -43,7 +43,8 @@ struct PandaModel {
 
 // Throws std::runtime_error naming the key on a malformed file.
 PandaModel load_panda_model(const std::string& path);
-// envs/panda/data/panda.yaml of the source tree (HIPBOT_PANDA_YAML at build time).
+// panda.yaml of the data folder (blending/data_files.h: $HIPBOT_DATA_DIR or share/hipbot; the
+// source tree's envs/panda/data/panda.yaml, linked into the build tree's share/hipbot).
 PandaModel default_panda_model();
 
 }  // namespace hipbot::envs

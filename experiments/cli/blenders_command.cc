@@ -13,9 +13,11 @@ namespace {
 
 int list_blenders(bool as_json) {
   nlohmann::json listing = nlohmann::json::array();
-  for (const auto* blender : hipbot::blending::BlenderRegistry::instance().entries()) {
+  const auto& registry = hipbot::blending::BlenderRegistry::instance();
+  for (const auto* blender : registry.entries()) {
     const auto& info = blender->info();
-    nlohmann::json item{{"name", info.name}, {"summary", info.summary}, {"plans", info.plans},
+    nlohmann::json item{{"name", info.name}, {"summary", info.summary},
+                        {"origin", registry.origin(info.name)}, {"plans", info.plans},
                         {"uses_solver", info.uses_solver}, {"config_section", info.name},
                         {"keys", keys_json(blender->options())}};
     if (auto problem_class = blender->problem_class(nlohmann::json::object())) {
@@ -28,7 +30,8 @@ int list_blenders(bool as_json) {
     return 0;
   }
   for (const auto& b : listing) {
-    std::cout << b["name"].get<std::string>() << ": " << b["summary"].get<std::string>() << "\n  "
+    std::cout << b["name"].get<std::string>() << ": " << b["summary"].get<std::string>() << "\n  from "
+              << b["origin"].get<std::string>() << ", "
               << (b["plans"].get<bool>() ? "plans" : "does not plan");
     if (b.contains("problem_class")) {
       std::cout << ", poses " << b["problem_class"].get<std::string>() << " problems to its solver";

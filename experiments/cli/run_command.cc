@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiments/config_tree.h"
+#include "experiments/plugin_list.h"
 #include "experiments/run_spec.h"
 
 namespace hipbot::cli {
@@ -57,6 +58,7 @@ struct RunOptions {
 experiments::RunSpec resolve(const RunOptions& o) {
   nlohmann::json tree = o.config_file.empty() ? nlohmann::json::object()
                                               : experiments::read_yaml_config_file(o.config_file, "config");
+  experiments::take_listed_plugins(tree, o.config_file);
   auto set_key = [&tree](const std::string& set) {
     const size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0) throw ConfigError("set: must be key=value (got '" + set + "')");

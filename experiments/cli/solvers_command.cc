@@ -60,7 +60,8 @@ std::string stall_note(const nlohmann::json& may_stall_within) {
 int list_solvers(bool as_json) {
   nlohmann::json listing = nlohmann::json::array();
   for (const auto& entry : SolverRegistry::instance().entries()) {
-    nlohmann::json item{{"name", entry.name}, {"available", entry.solver != nullptr}};
+    nlohmann::json item{{"name", entry.name}, {"available", entry.solver != nullptr},
+                        {"origin", entry.origin}};
     if (entry.solver == nullptr) {
       item["reason"] = entry.unavailable_reason;
     } else {
@@ -99,7 +100,8 @@ int list_solvers(bool as_json) {
       std::cout << "NOT AVAILABLE (" << item["reason"].get<std::string>() << ")\n";
       continue;
     }
-    std::cout << item["summary"].get<std::string>() << "\n  problems:";
+    std::cout << item["summary"].get<std::string>() << "\n  from: " << item["origin"].get<std::string>()
+              << "\n  problems:";
     for (const auto& c : item["problems"]) std::cout << ' ' << c.get<std::string>() << ';';
     const auto max_entries = item["max_entries"].get<long long>();
     std::cout << "\n  max entries: "

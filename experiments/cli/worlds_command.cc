@@ -13,9 +13,11 @@ namespace {
 
 int list_worlds(bool as_json) {
   nlohmann::json listing = nlohmann::json::array();
-  for (const auto* world : hipbot::blending::WorldRegistry::instance().entries()) {
+  const auto& registry = hipbot::blending::WorldRegistry::instance();
+  for (const auto* world : registry.entries()) {
     const auto& info = world->info();
-    listing.push_back({{"name", info.name}, {"summary", info.summary}, {"length_unit", info.length_unit},
+    listing.push_back({{"name", info.name}, {"summary", info.summary}, {"origin", registry.origin(info.name)},
+                       {"length_unit", info.length_unit},
                        {"agents", info.agents}, {"config_section", info.name},
                        {"trajectory_columns", info.trajectory_columns}, {"keys", keys_json(world->config())}});
   }
@@ -24,7 +26,8 @@ int list_worlds(bool as_json) {
     return 0;
   }
   for (const auto& w : listing) {
-    std::cout << w["name"].get<std::string>() << ": " << w["summary"].get<std::string>() << "\n  unit "
+    std::cout << w["name"].get<std::string>() << ": " << w["summary"].get<std::string>() << "\n  from "
+              << w["origin"].get<std::string>() << ", unit "
               << w["length_unit"].get<std::string>() << ", " << w["agents"] << " agent(s), section "
               << w["config_section"].get<std::string>() << ", trajectory columns";
     for (const auto& c : w["trajectory_columns"]) std::cout << ' ' << c.get<std::string>();

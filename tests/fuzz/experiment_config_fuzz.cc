@@ -11,6 +11,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hipbot::experiments;
   const std::string text(reinterpret_cast<const char*>(data), size);
+  // A `plugins:` list loads shared libraries named by the input: not something to fuzz with.
+  if (text.find("plugins") != std::string::npos) return 0;
   try {
     (void)load_experiment(text);
   } catch (const ConfigError&) {

@@ -1,0 +1,23 @@
+#pragma once
+// The `plugins:` list of a run or experiment file: paths of plugins (blending/plugin.h), relative
+// to the file's folder, loaded before the rest of the file is read so that the solvers,
+// blenders and worlds they add can be named in it.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace hipbot::experiments {
+
+// Loads every plugin of `list` and returns their paths as resolved. Throws blending::ConfigError
+// "plugins: must be a list of paths" or "plugins[k]: plugin <path>: <reason>".
+std::vector<std::string> load_listed_plugins(const nlohmann::json& list, const std::string& base_dir);
+
+// Removes `plugins` from a run or experiment tree read from the file at `path` and loads them.
+std::vector<std::string> take_listed_plugins(nlohmann::json& tree, const std::string& path);
+
+// The plugins loaded in this process, as the results' provenance records them: path and
+// SHA-256 of each, with the names it registered.
+nlohmann::json loaded_plugins_json();
+
+}  // namespace hipbot::experiments

@@ -1,0 +1,9 @@
+// A test plugin: one solver, "test_plugin_sinkhorn".
+#include <memory>
+
+#include "blending/plugin.h"
+#include "delegating_solver.h"
+
+HIPBOT_PLUGIN(registrar) {
+  registrar.add_solver(std::make_unique<hipbot::test_plugins::DelegatingSolver>("test_plugin_sinkhorn"));
+}
