@@ -26,11 +26,11 @@ std::vector<std::string> load_listed_plugins(const nlohmann::json& list, const s
   return paths;
 }
 
-std::vector<std::string> take_listed_plugins(nlohmann::json& tree, const std::string& path) {
+std::vector<std::string> take_listed_plugins(nlohmann::json& tree, const std::string& base_dir) {
   if (!tree.is_object() || !tree.contains("plugins")) return {};
   const nlohmann::json list = tree.at("plugins");
   tree.erase("plugins");
-  return load_listed_plugins(list, std::filesystem::path(path).parent_path().string());
+  return load_listed_plugins(list, base_dir);
 }
 
 nlohmann::json loaded_plugins_json() {

@@ -13,8 +13,9 @@ namespace hipbot::experiments {
 // "plugins: must be a list of paths" or "plugins[k]: plugin <path>: <reason>".
 std::vector<std::string> load_listed_plugins(const nlohmann::json& list, const std::string& base_dir);
 
-// Removes `plugins` from a run or experiment tree read from the file at `path` and loads them.
-std::vector<std::string> take_listed_plugins(nlohmann::json& tree, const std::string& path);
+// Removes `plugins` from a run or experiment tree and loads them, relative to `base_dir` (the
+// folder of the file the tree was read from).
+std::vector<std::string> take_listed_plugins(nlohmann::json& tree, const std::string& base_dir);
 
 // The plugins loaded in this process, as the results' provenance records them: path and
 // SHA-256 of each, with the names it registered.

@@ -138,7 +138,10 @@ FolderContents read_folder(const std::string& dir, const std::string& field) {
     std::sscanf(f.meta.at("shard").get<std::string>().c_str(), "%d/%d", &f.shard_index, &f.shard_count);
   }
   try {
-    f.experiment = load_experiment_file((path / "config.yaml").string());
+    // A `plugins:` list is relative to the experiment file's folder, recorded in meta.json.
+    const json plugin_dir = f.meta.value("plugin_dir", json(path.string()));
+    f.experiment = load_experiment_file((path / "config.yaml").string(),
+                                        plugin_dir.is_string() ? plugin_dir.get<std::string>() : path.string());
     f.experiment_name = f.experiment->name;
   } catch (const ConfigError& e) {
     f.config_error = e.what();

@@ -83,12 +83,15 @@ std::string describe_params(const json& params, const std::string& prefix) {
   return out;
 }
 
-Experiment load_experiment(const std::string& yaml_text, const std::string& path) {
+Experiment load_experiment(const std::string& yaml_text, const std::string& plugin_dir) {
   json root = parse_yaml_config(yaml_text, "experiment");
-  const std::vector<std::string> plugins = take_listed_plugins(root, path);
+  const std::vector<std::string> plugins = take_listed_plugins(root, plugin_dir);
   try {
     Experiment experiment = expand_experiment(root, yaml_text);
     experiment.plugins = plugins;
+    std::error_code error;
+    const fs::path absolute = fs::absolute(plugin_dir, error);
+    experiment.plugin_dir = (error ? fs::path(plugin_dir) : absolute).lexically_normal().string();
     return experiment;
   } catch (const json::exception& error) {
     // Episode keys are JSON: a string that is not UTF-8 cannot be one (found by fuzzing).
@@ -227,8 +230,9 @@ Experiment expand_experiment(const json& r, const std::string& yaml_text) {
 
 }  // namespace
 
-Experiment load_experiment_file(const std::string& path) {
-  return load_experiment(read_text(path, "config"), path);
+Experiment load_experiment_file(const std::string& path, const std::string& plugin_dir) {
+  return load_experiment(read_text(path, "config"),
+                         plugin_dir.empty() ? fs::path(path).parent_path().string() : plugin_dir);
 }
 
 Episode Experiment::episode(size_t index) const {
@@ -312,6 +316,8 @@ int run_sweep(const Experiment& experiment, const std::string& out_dir, const Sw
 
   meta["experiment"] = experiment.name;
   meta["episodes"] = experiment.size();
+  // config.yaml's `plugins:` paths are relative to the experiment file's folder, not to this one.
+  if (!experiment.plugins.empty()) meta["plugin_dir"] = experiment.plugin_dir;
   meta["shard"] = shard;
   json entry = invocation_entry();
   entry["jobs"] = options.jobs;

@@ -42,6 +42,7 @@ struct Experiment {
   std::string name;
   std::string config_text;  // the file as given
   std::vector<std::string> plugins;  // its `plugins:`, loaded, as resolved paths
+  std::string plugin_dir;            // the folder they are relative to (absolute)
   std::vector<ExperimentCell> cells;
   long long first_seed = 0, seed_count = 1;
 
@@ -52,10 +53,11 @@ struct Experiment {
 };
 
 // Throws ConfigError naming the key ("variants[1].cost.horizn: unknown key ...").
-// The `plugins:` list (experiments/plugin_list.h) is loaded first, relative to the folder of
-// `path` (the file the text was read from).
-Experiment load_experiment(const std::string& yaml_text, const std::string& path = "experiment.yaml");
-Experiment load_experiment_file(const std::string& path);
+// The `plugins:` list (experiments/plugin_list.h) is loaded first, relative to `plugin_dir` (the
+// folder of the file the text was read from).
+Experiment load_experiment(const std::string& yaml_text, const std::string& plugin_dir = ".");
+// plugin_dir empty: the file's folder.
+Experiment load_experiment_file(const std::string& path, const std::string& plugin_dir = "");
 
 struct SweepOptions {
   int jobs = 1;

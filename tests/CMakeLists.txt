@@ -126,10 +126,12 @@ if(NOT HIPBOT_SANITIZE)
   add_test(NAME install_and_find_package
            COMMAND bash ${_consume} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer consumer)
   set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "converged")
-  # The README's "Adding a solver": a solver written outside hipbot, built against the install.
-  add_test(NAME example_custom_solver
-           COMMAND bash ${_consume} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/examples/custom_solver custom_solver)
-  set_tests_properties(example_custom_solver PROPERTIES PASS_REGULAR_EXPRESSION " 0 failures")
+  # The README's "Writing a plugin" and "An install that stands alone": the example plugins built
+  # against a copied install and used by its tool from outside the source tree.
+  add_test(NAME standalone_install_and_example_plugins
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/standalone_and_plugins.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(standalone_install_and_example_plugins PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 
 # Its own binary: it interposes malloc to count allocations, which AddressSanitizer owns.

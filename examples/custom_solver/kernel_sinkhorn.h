@@ -1,8 +1,11 @@
 #pragma once
-// A user's solver: the textbook kernel-domain Sinkhorn for balanced entropic problems,
-// u = a / (K v), v = b / (K^T u) with K = exp(-C / reg). It is the simplest correct backend,
-// not a fast or robust one: when exp(-C / reg) underflows it says so (numerical_failure) instead
-// of returning a wrong plan; hipbot's sinkhorn_balanced works in the log domain and does not.
+// A user's solver: the textbook kernel-domain scaling (Chizat et al. 2018) for balanced and
+// unbalanced entropic problems, u = (a / (K v))^k_a, v = (b / (K^T u))^k_b with
+// K = exp(-C / reg) and k = reg_m / (reg_m + reg) (1 on a balanced side). It is the simplest
+// correct backend, not a fast or robust one: when exp(-C / reg) underflows it says so
+// (numerical_failure) instead of returning a wrong plan; hipbot's Sinkhorn backends work in the
+// log domain and add a translation step that this one lacks, so it needs many more iterations on
+// nearly balanced problems.
 
 #include "solvers/solver.h"
 

@@ -1,22 +1,31 @@
-// Registers example_kernel_sinkhorn in hipbot's registry, checks it on the shared fixtures it
-// accepts (closed forms and the evaluator's conditions) and against sinkhorn_balanced, and solves
-// a problem by name like any built-in solver. Exit code 0 only if every check holds.
+// Loads the plugin example_kernel_sinkhorn.so (argument 1) as the stock tool does, then checks
+// its solver on the shared fixtures it accepts (closed forms and the evaluator's conditions),
+// against sinkhorn_balanced and sinkhorn_unbalanced, and on the hard problems, through the
+// registry by name like any built-in solver. Exit code 0 only if every check holds.
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "kernel_sinkhorn.h"
+#include "experiments/plugin_loader.h"
 #include "solvers/objective.h"
 #include "solvers/random_problems.h"
 #include "solvers/solver_registry.h"
 #include "solvers/testing/fixtures.h"
 
-int main() {
+int main(int argc, char** argv) {
   using namespace hipbot::solvers;
+  if (argc != 2) {
+    std::cerr << "usage: custom_solver PATH/example_kernel_sinkhorn.so\n";
+    return 2;
+  }
+  try {
+    hipbot::experiments::PluginLoader::instance().load(argv[1]);
+  } catch (const hipbot::experiments::PluginError& error) {
+    std::cerr << error.what() << '\n';
+    return 1;
+  }
   SolverRegistry& registry = SolverRegistry::instance();
-  registry.add(std::make_unique<example::KernelSinkhorn>());
 
   int failures = 0;
   auto check = [&](bool ok, const std::string& what) {
@@ -26,21 +35,26 @@ int main() {
     }
   };
   const Solver& mine = *registry.find("example_kernel_sinkhorn");
-  int checked = 0;
+  // Every fixture it takes: converged with the fixture's plan, or an honest status (its kernel
+  // underflows on costs in pixels; without a translation step it is slow on nearly balanced
+  // problems).
+  int checked = 0, fixtures_converged = 0;
   for (const testing::Fixture& fixture : testing::shared_fixtures()) {
     std::string error;
     if (!mine.capabilities().accepts(*fixture.problem.classify(&error))) continue;
     ++checked;
     const OtResult r = mine.solve(fixture.problem);
-    check(r.converged(), fixture.name + ": " + r.message);
+    const std::string why = testing::dishonest_outcome(fixture.problem, SolverOptions{}, r);
+    check(why.empty(), fixture.name + ": " + why);
     if (!r.converged()) continue;
-    check(r.evaluation->marginal_residual <= 1e-8, fixture.name + ": marginals");
+    ++fixtures_converged;
+    if (fixture.problem.balanced()) check(r.evaluation->marginal_residual <= 1e-8, fixture.name + ": marginals");
     if (fixture.expected.size() > 0) {
       const double difference = (r.plan - fixture.expected).cwiseAbs().maxCoeff();
       check(difference <= fixture.plan_tolerance * r.plan.sum(), fixture.name + ": plan");
     }
   }
-  check(checked > 0, "no shared fixture was balanced entropic");
+  check(fixtures_converged > 0, "it converged on no shared fixture");
 
   // Through the registry, by name, scored by the same evaluator as the built-in solvers.
   const OtProblem problem = random_points_problem(30, 20, 0.05, kInf, 1);
@@ -52,6 +66,16 @@ int main() {
           "random 30x20: plans agree with sinkhorn_balanced");
     check(std::abs(mine_result.evaluation->objective - builtin.evaluation->objective) <= 1e-9,
           "random 30x20: objectives agree");
+  }
+  // Unbalanced: the same plan as sinkhorn_unbalanced.
+  const OtProblem unbalanced = random_points_problem(30, 20, 0.05, 1.0, 2);
+  const OtResult mine_unbalanced = registry.solve("example_kernel_sinkhorn", unbalanced);
+  const OtResult builtin_unbalanced = registry.solve("sinkhorn_unbalanced", unbalanced);
+  check(mine_unbalanced.converged() && builtin_unbalanced.converged(),
+        "unbalanced 30x20: " + mine_unbalanced.message);
+  if (mine_unbalanced.converged() && builtin_unbalanced.converged()) {
+    check((mine_unbalanced.plan - builtin_unbalanced.plan).cwiseAbs().maxCoeff() <= 1e-8,
+          "unbalanced 30x20: plans agree with sinkhorn_unbalanced");
   }
   // Honest failure where the kernel underflows: costs of 10 and more with reg 1e-2.
   OtProblem hard = problem;
@@ -78,7 +102,8 @@ int main() {
   }
 
   std::cout << "example_kernel_sinkhorn: " << hard_converged << " of " << hard_taken
-            << " hard problems converged; " << checked << " shared fixtures, " << failures
+            << " hard problems converged; " << fixtures_converged << " of " << checked
+            << " shared fixtures converged; " << failures
             << " failures; random 30x20 " << mine_result.message << " in " << mine_result.time_s * 1e3
             << " ms (sinkhorn_balanced " << builtin.time_s * 1e3 << " ms)\n";
   return failures == 0 ? 0 : 1;

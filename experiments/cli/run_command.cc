@@ -2,6 +2,7 @@
 // every --set key=value in order, then the aliases (experiments/run_spec.h).
 #include "experiments/cli/commands.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -58,7 +59,7 @@ struct RunOptions {
 experiments::RunSpec resolve(const RunOptions& o) {
   nlohmann::json tree = o.config_file.empty() ? nlohmann::json::object()
                                               : experiments::read_yaml_config_file(o.config_file, "config");
-  experiments::take_listed_plugins(tree, o.config_file);
+  experiments::take_listed_plugins(tree, std::filesystem::path(o.config_file).parent_path().string());
   auto set_key = [&tree](const std::string& set) {
     const size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0) throw ConfigError("set: must be key=value (got '" + set + "')");

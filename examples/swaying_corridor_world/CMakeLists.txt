@@ -1,0 +1,7 @@
+# A world plugin built against the installed hipbot package. See README, "Writing a plugin".
+cmake_minimum_required(VERSION 3.22)
+project(hipbot_swaying_corridor_world LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(hipbot 0.1 REQUIRED)
+hipbot_add_plugin(swaying_corridor_world SOURCES swaying_corridor.cc)
