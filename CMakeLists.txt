@@ -28,6 +28,10 @@ set(HIPBOT_BUILD_DATA_DIR ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/hipbot)
 # Binaries are built from source on the machine that runs them, so the native instruction set is
 # the default: Eigen's vectorised exp/log in the Sinkhorn kernels gains about 2x from AVX2/AVX-512.
 option(HIPBOT_NATIVE_ARCH "Compile for the build machine's instruction set (-march=native)" ON)
+# Without the native instruction set, a stated portable baseline: binaries for other machines
+# (the Debian package: x86-64-v2, which every x86 node of the last decade runs) must not die with
+# SIGILL on an older node. Empty: the compiler's default (x86-64).
+set(HIPBOT_PORTABLE_ARCH "" CACHE STRING "-march when HIPBOT_NATIVE_ARCH is OFF (e.g. x86-64-v2)")
 option(HIPBOT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HIPBOT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HIPBOT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -56,6 +60,8 @@ function(hipbot_target_defaults target)
   endif()
   if(HIPBOT_NATIVE_ARCH)
     target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
+  elseif(HIPBOT_PORTABLE_ARCH)
+    target_compile_options(${target} PRIVATE -march=${HIPBOT_PORTABLE_ARCH})
   endif()
 endfunction()
 

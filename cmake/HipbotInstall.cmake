@@ -34,3 +34,26 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/hipbotConfig.cmake ${PROJECT_BINARY_DIR}/hipbotConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/HipbotPlugin.cmake
         DESTINATION ${HIPBOT_CMAKE_DIR})
+
+# The Debian package (`cpack -G DEB` in a build configured with prefix /usr; scripts/package_deb.sh).
+# Depends is computed by dpkg-shlibdeps from the binaries, so it names exactly the Debian runtime
+# packages they link; the description states the instruction set the binaries need.
+if(HIPBOT_NATIVE_ARCH)
+  set(_hipbot_arch_note "built with -march=native: runs only on CPUs like the build machine's")
+elseif(HIPBOT_PORTABLE_ARCH)
+  set(_hipbot_arch_note "built for ${HIPBOT_PORTABLE_ARCH}")
+else()
+  set(_hipbot_arch_note "built for the compiler's default x86-64 baseline")
+endif()
+set(CPACK_PACKAGE_NAME hipbot)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "hipbot developers <hipbot@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, python3-matplotlib, python3-yaml")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "hierarchical policy blending as optimal transport")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "The hipbot tool, its shared libraries, headers, CMake package and plugin
+ helper, the Panda model, the shipped experiment files and the plot scripts.
+ ${_hipbot_arch_note}.")
+include(CPack)

@@ -25,6 +25,8 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" hipbot_build_type_upper)
 set(hipbot_build_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${hipbot_build_type_upper}}")
 if(HIPBOT_NATIVE_ARCH)
   string(APPEND hipbot_build_flags " -march=native -mno-avx512f")
+elseif(HIPBOT_PORTABLE_ARCH)
+  string(APPEND hipbot_build_flags " -march=${HIPBOT_PORTABLE_ARCH}")
 endif()
 string(STRIP "${hipbot_build_flags}" hipbot_build_flags)
 set_source_files_properties(build_info.cc PROPERTIES COMPILE_DEFINITIONS
