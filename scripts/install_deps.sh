@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, from Debian's archive, exactly the packages hipbot needs that are not yet installed.
 # Idempotent: a second run installs nothing and does not touch the network.
+#   install_deps.sh [--slurm]   # --slurm: also slurm-wlm and munge, for the Slurm test (tests/slurm)
 set -euo pipefail
 
 packages=(
@@ -20,6 +21,12 @@ packages=(
   python3-numpy python3-matplotlib python3-pot python3-yaml  # POT script, plots, reports
   clang libclang-rt-14-dev  # the AddressSanitizer/UBSan configuration
 )
+if [ "${1:-}" = "--slurm" ]; then
+  packages+=(slurm-wlm munge)  # a single-node test cluster (tests/slurm/cluster.sh)
+elif [ -n "${1:-}" ]; then
+  echo "install_deps: unknown option '$1' (known: --slurm)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

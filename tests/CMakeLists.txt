@@ -132,6 +132,11 @@ if(NOT HIPBOT_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/standalone_and_plugins.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(standalone_install_and_example_plugins PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  # hipbot experiment --slurm on a single-node Slurm cluster started by the test (root, slurm-wlm
+  # and munge: scripts/install_deps.sh --slurm); skipped with the reason otherwise, unless CI=true.
+  add_test(NAME slurm_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep.sh ${HIPBOT_CLI} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # Its own binary: it interposes malloc to count allocations, which AddressSanitizer owns.

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "experiments/plugin_loader.h"
+#include "experiments/slurm.h"
 #include "experiments/sweep.h"
 
 namespace hipbot::cli {
@@ -15,6 +17,8 @@ Command add_experiment_command(CLI::App& app) {
     std::string file, out, shard = "1/1";
     int jobs = 1;
     bool validate_only = false, retry_errors = false, allow_mixed_commits = false;
+    bool slurm = false;
+    experiments::SlurmOptions slurm_options;
   };
   auto o = std::make_shared<Options>();
   auto* experiment = app.add_subcommand("experiment", "Run an experiment sweep (README)");
@@ -26,6 +30,18 @@ Command add_experiment_command(CLI::App& app) {
   experiment->add_flag("--retry-errors", o->retry_errors, "run again the episodes whose row is an error");
   experiment->add_flag("--allow-mixed-commits", o->allow_mixed_commits,
                        "add rows to a folder that holds rows of another commit");
+  auto* slurm = experiment->add_flag("--slurm", o->slurm,
+                                     "submit the sweep to Slurm as a job array and a merge job (README)");
+  experiment->add_option("--tasks", o->slurm_options.tasks, "--slurm: array tasks (shards); default min(episodes, 16)")
+      ->check(CLI::Range(1, 1000000))
+      ->needs(slurm);
+  experiment->add_option("--sbatch-arg", o->slurm_options.sbatch_args,
+                         "--slurm: an sbatch option for both jobs, e.g. --sbatch-arg=--partition=short (repeatable)")
+      ->needs(slurm);
+  experiment->add_flag("--dry-run", o->slurm_options.dry_run, "--slurm: write the scripts and print the commands only")
+      ->needs(slurm);
+  experiment->add_flag("--force", o->slurm_options.force, "--slurm: resubmit shards whose jobs are still queued")
+      ->needs(slurm);
   return {experiment, [o, out] {
             experiments::SweepOptions options;
             options.jobs = o->jobs;
@@ -47,6 +63,17 @@ Command add_experiment_command(CLI::App& app) {
               if (o->validate_only) {
                 std::cout << o->file << ": valid, " << sweep.size() << " episodes\n";
                 return 0;
+              }
+              if (o->slurm) {
+                if (options.shard_count != 1) {
+                  std::cerr << "shard: --slurm makes the shards itself (--tasks N)\n";
+                  return 2;
+                }
+                // The tasks load what this process loaded (the file's own plugins: list again).
+                for (const auto& plugin : experiments::PluginLoader::instance().loaded()) {
+                  o->slurm_options.plugins.push_back(plugin.path);
+                }
+                return experiments::submit_slurm_sweep(sweep, o->file, o->out, o->slurm_options, std::cout);
               }
               const int ran = experiments::run_sweep(sweep, o->out, options);
               std::cerr << sweep.size() << " episodes in the experiment, " << ran << " run now; results in "

@@ -1,0 +1,339 @@
+#include "experiments/slurm.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "experiments/output_files.h"
+#include "experiments/provenance.h"
+#include "experiments/results_folder.h"
+#include "experiments/results_store.h"
+#include "experiments/run_spec.h"
+
+namespace hipbot::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using blending::ConfigError;
+
+constexpr int kDefaultMaxTasks = 16;
+
+// A word for a bash script, quoted when it needs it.
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+%@") ==
+                           std::string::npos) {
+    return word;
+  }
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string join_words(const std::vector<std::string>& words) {
+  std::string line;
+  for (const std::string& w : words) line += (line.empty() ? "" : " ") + shell_word(w);
+  return line;
+}
+
+// The command's output and exit status; `ok` false when it could not be run at all.
+struct Captured {
+  bool ok = false;
+  int status = -1;
+  std::string output;
+};
+
+Captured capture(const std::vector<std::string>& command) {
+  Captured c;
+  FILE* pipe = ::popen((join_words(command) + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return c;
+  char buffer[4096];
+  size_t read = 0;
+  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) c.output.append(buffer, read);
+  const int status = ::pclose(pipe);
+  c.ok = status != -1;
+  c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return c;
+}
+
+bool on_path(const std::string& program) {
+  return capture({"sh", "-c", "command -v " + program}).status == 0;
+}
+
+// The tool running now, so that the nodes run the same installed binary.
+std::string this_tool() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  return error ? std::string("hipbot") : self.string();
+}
+
+std::string absolute(const std::string& path) {
+  std::error_code error;
+  const fs::path p = fs::absolute(path, error);
+  return (error ? fs::path(path) : p).lexically_normal().string();
+}
+
+json read_json_file(const fs::path& path) {
+  if (!fs::exists(path)) return json::object();
+  try {
+    return json::parse(read_folder_file(path));
+  } catch (const json::exception& error) {
+    throw ConfigError("out: " + path.string() + " is not valid JSON: " + error.what());
+  }
+}
+
+// "12" or "12;cluster" as sbatch --parsable prints it.
+std::string job_id_of(const std::string& parsable) {
+  std::string id = parsable.substr(0, parsable.find_first_of(";\n"));
+  id.erase(std::remove_if(id.begin(), id.end(), [](char c) { return c == ' ' || c == '\r'; }), id.end());
+  return id;
+}
+
+// The state of every job and array task squeue knows among `ids` (one per line, arrays expanded):
+// "12_3" -> "PENDING". Empty when squeue is missing or fails.
+std::map<std::string, std::string> queued_states(const std::vector<std::string>& ids) {
+  std::map<std::string, std::string> states;
+  if (ids.empty() || !on_path("squeue")) return states;
+  std::string list;
+  for (const std::string& id : ids) list += (list.empty() ? "" : ",") + id;
+  const Captured c = capture({"squeue", "-h", "-r", "-j", list, "-o", "%i %T"});
+  if (c.status != 0) return states;
+  std::istringstream lines(c.output);
+  std::string id, state;
+  while (lines >> id >> state) states[id] = state;
+  return states;
+}
+
+// The shard's folder: its counts, or nothing yet.
+struct ShardState {
+  bool exists = false;
+  size_t held = 0, expected = 0, errors = 0;
+  bool complete() const { return exists && expected > 0 && held == expected; }
+};
+
+ShardState shard_state(const fs::path& dir) {
+  ShardState s;
+  if (!fs::exists(dir / "config.yaml") || !fs::exists(dir / "results.jsonl")) return s;
+  const FolderContents f = read_folder(dir.string(), "out");
+  s.exists = true;
+  s.held = f.held;
+  s.expected = f.expected;
+  s.errors = f.errors;
+  return s;
+}
+
+size_t shard_size(const Experiment& experiment, int shard, int tasks) {
+  size_t count = 0;
+  for (size_t k = static_cast<size_t>(shard - 1); k < experiment.size(); k += static_cast<size_t>(tasks)) ++count;
+  return count;
+}
+
+// Seconds one episode takes here (the first of the experiment), for the default --time.
+double time_first_episode(const Experiment& experiment) {
+  const auto start = std::chrono::steady_clock::now();
+  (void)run_episode(experiment.episode(0).spec);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool has_arg(const std::vector<std::string>& args, const std::string& name) {
+  for (const std::string& a : args) {
+    if (a == name || a.rfind(name + "=", 0) == 0) return true;
+  }
+  return false;
+}
+
+std::string slurm_minutes(double seconds) {
+  const long minutes = std::max(10L, static_cast<long>(std::ceil(seconds / 60.0)));
+  return std::to_string(minutes / 60) + ":" + (minutes % 60 < 10 ? "0" : "") + std::to_string(minutes % 60) + ":00";
+}
+
+}  // namespace
+
+int submit_slurm_sweep(const Experiment& experiment, const std::string& config_path, const std::string& out_dir,
+                       const SlurmOptions& options, std::ostream& out) {
+  const fs::path dir = absolute(out_dir);
+  const std::string config = absolute(config_path);
+  json record = read_json_file(dir / "slurm.json");
+  if (record.contains("config") && record.at("config") != config) {
+    throw ConfigError("out: '" + out_dir + "' holds the Slurm sweep of " + record.at("config").get<std::string>() +
+                      ", not of " + config);
+  }
+  int tasks = options.tasks;
+  if (record.contains("tasks")) {
+    const int recorded = record.at("tasks").get<int>();
+    if (tasks != 0 && tasks != recorded) {
+      throw ConfigError("tasks: '" + out_dir + "' holds a sweep of " + std::to_string(recorded) +
+                        " tasks; resubmit it with --tasks " + std::to_string(recorded));
+    }
+    tasks = recorded;
+  }
+  if (tasks == 0) tasks = static_cast<int>(std::min<size_t>(experiment.size(), kDefaultMaxTasks));
+  if (tasks < 1 || static_cast<size_t>(tasks) > experiment.size()) {
+    throw ConfigError("tasks: must be in [1, " + std::to_string(experiment.size()) + "] (the experiment's episodes)");
+  }
+
+  // Which shards need a task: not complete, and not still queued unless forced.
+  std::map<int, std::string> recorded_job;  // shard -> "array_index" of its latest submission
+  for (const json& submission : record.value("submissions", json::array())) {
+    for (const json& shard : submission.at("shards")) {
+      recorded_job[shard.get<int>()] = submission.at("array").get<std::string>() + "_" + std::to_string(shard.get<int>());
+    }
+  }
+  std::vector<std::string> array_ids;
+  for (const json& submission : record.value("submissions", json::array())) array_ids.push_back(submission.at("array"));
+  const std::map<std::string, std::string> queued = options.dry_run ? std::map<std::string, std::string>{}
+                                                                     : queued_states(array_ids);
+  std::vector<int> todo;
+  for (int shard = 1; shard <= tasks; ++shard) {
+    if (shard_state(dir / "shards" / std::to_string(shard)).complete()) continue;
+    const auto job = recorded_job.find(shard);
+    if (job != recorded_job.end()) {
+      const auto state = queued.find(job->second);
+      if (state != queued.end() && !options.force) {
+        throw ConfigError("out: shard " + std::to_string(shard) + "'s job " + job->second + " is " + state->second +
+                          " (squeue); wait for it, or --force to submit it again");
+      }
+    }
+    todo.push_back(shard);
+  }
+  if (todo.empty()) {
+    out << "every shard of " << out_dir << " is complete: nothing to submit (hipbot status " << out_dir << ")\n";
+    return 0;
+  }
+
+  std::vector<std::string> sbatch_args = options.sbatch_args;
+  if (!has_arg(sbatch_args, "--time") && !has_arg(sbatch_args, "-t")) {
+    const double first = time_first_episode(experiment);
+    const double per_task = first * static_cast<double>(shard_size(experiment, 1, tasks));
+    sbatch_args.push_back("--time=" + slurm_minutes(3.0 * per_task + 60.0));
+    out << "first episode took " << first << " s here: --time " << slurm_minutes(3.0 * per_task + 60.0)
+        << " per task (3x the estimate, at least 10 min; --sbatch-arg=--time=... to choose)\n";
+  }
+
+  fs::create_directories(dir / "slurm" / "logs");
+  fs::create_directories(dir / "shards");
+  const std::string tool = this_tool();
+  std::vector<std::string> tool_words{tool};
+  for (const std::string& plugin : options.plugins) {
+    tool_words.push_back("--plugin");
+    tool_words.push_back(absolute(plugin));
+  }
+  std::string array_list;
+  for (int shard : todo) array_list += (array_list.empty() ? "" : ",") + std::to_string(shard);
+  const std::string name = "hipbot-" + (experiment.name.empty() ? std::string("sweep") : experiment.name);
+  const std::string shards_dir = (dir / "shards").string();
+  std::ostringstream task;
+  task << "#!/bin/bash\n"
+       << "# Shard $SLURM_ARRAY_TASK_ID of " << tasks << " of " << config << " (hipbot experiment --slurm).\n"
+       << "#SBATCH --job-name=" << name << "\n"
+       << "#SBATCH --array=" << array_list << "\n"
+       << "#SBATCH --output=" << (dir / "slurm" / "logs" / "task-%A_%a.out").string() << "\n"
+       << "set -euo pipefail\n"
+       << "exec " << join_words(tool_words) << " experiment " << shell_word(config) << " --out "
+       << shell_word(shards_dir) << "/$SLURM_ARRAY_TASK_ID --shard $SLURM_ARRAY_TASK_ID/" << tasks
+       << " --jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n";
+  std::ostringstream merge;
+  merge << "#!/bin/bash\n"
+        << "# Joins the shards of " << config << " when the array has ended, whatever its tasks' fate.\n"
+        << "#SBATCH --job-name=" << name << "-merge\n"
+        << "#SBATCH --output=" << (dir / "slurm" / "logs" / "merge-%j.out").string() << "\n"
+        << "set -uo pipefail\n"
+        << "shards=()\n"
+        << "for i in $(seq 1 " << tasks << "); do\n"
+        << "  if [ -f " << shell_word(shards_dir) << "/$i/results.jsonl ]; then shards+=(" << shell_word(shards_dir)
+        << "/$i); else echo \"shard $i of " << tasks << ": no results (its task never ran)\"; fi\n"
+        << "done\n"
+        << "[ ${#shards[@]} -gt 0 ] || { echo 'no shard has results'; exit 1; }\n"
+        << join_words(tool_words) << " merge \"${shards[@]}\" --out " << shell_word((dir / "merged").string())
+        << "  # says how many episodes are missing\n"
+        << join_words(tool_words) << " report " << shell_word((dir / "merged").string()) << "\n";
+  write_file_atomically(dir / "slurm" / "task.sbatch", task.str(), "out");
+  write_file_atomically(dir / "slurm" / "merge.sbatch", merge.str(), "out");
+
+  std::vector<std::string> array_command{"sbatch", "--parsable"};
+  array_command.insert(array_command.end(), sbatch_args.begin(), sbatch_args.end());
+  array_command.push_back((dir / "slurm" / "task.sbatch").string());
+  std::vector<std::string> merge_command{"sbatch", "--parsable", "--dependency=afterany:ARRAY_ID"};
+  merge_command.insert(merge_command.end(), sbatch_args.begin(), sbatch_args.end());
+  merge_command.push_back((dir / "slurm" / "merge.sbatch").string());
+  if (options.dry_run) {
+    out << "dry run: shards " << array_list << " of " << tasks << "; scripts in " << (dir / "slurm").string() << "\n"
+        << join_words(array_command) << "\n"
+        << join_words(merge_command) << "\n";
+    return 0;
+  }
+  if (!on_path("sbatch")) throw ConfigError("slurm: sbatch is not on PATH (--dry-run writes the scripts only)");
+  const Captured array = capture(array_command);
+  if (array.status != 0) throw ConfigError("slurm: sbatch refused the array: " + array.output);
+  const std::string array_id = job_id_of(array.output);
+  merge_command[2] = "--dependency=afterany:" + array_id;
+  const Captured merged = capture(merge_command);
+  if (merged.status != 0) throw ConfigError("slurm: sbatch refused the merge job: " + merged.output);
+  const std::string merge_id = job_id_of(merged.output);
+
+  record["config"] = config;
+  record["tasks"] = tasks;
+  record["episodes"] = experiment.size();
+  record["submissions"].push_back({{"array", array_id}, {"merge", merge_id}, {"shards", todo},
+                                   {"submitted", utc_now()}, {"sbatch_args", sbatch_args}});
+  write_file_atomically(dir / "slurm.json", record.dump(2) + "\n", "out");
+  out << "submitted array job " << array_id << " (shards " << array_list << " of " << tasks << ") and merge job "
+      << merge_id << " (afterany:" << array_id << "); merged results will be in " << (dir / "merged").string()
+      << "\n";
+  return 0;
+}
+
+int print_sweep_status(const std::string& dir_text, std::ostream& out) {
+  const fs::path dir = absolute(dir_text);
+  const json record = read_json_file(dir / "slurm.json");
+  if (!record.contains("tasks")) {
+    const FolderContents f = read_folder(dir.string(), "dir");
+    out << f.held << " / " << f.expected << " episodes done, " << f.errors << " error rows\n";
+    return 0;
+  }
+  const int tasks = record.at("tasks").get<int>();
+  std::map<int, std::string> job_of;
+  std::vector<std::string> ids;
+  for (const json& submission : record.at("submissions")) {
+    ids.push_back(submission.at("array"));
+    ids.push_back(submission.at("merge"));
+    for (const json& shard : submission.at("shards")) {
+      job_of[shard.get<int>()] = submission.at("array").get<std::string>() + "_" + std::to_string(shard.get<int>());
+    }
+  }
+  const bool have_squeue = on_path("squeue");
+  const std::map<std::string, std::string> queued = queued_states(ids);
+  auto state_of = [&](const std::string& id) -> std::string {
+    if (!have_squeue) return "unknown (no squeue here)";
+    const auto it = queued.find(id);
+    return it != queued.end() ? it->second : "not queued (finished or cancelled)";
+  };
+  size_t held = 0, errors = 0;
+  out << "shard | done / expected | errors | job | Slurm state\n";
+  for (int shard = 1; shard <= tasks; ++shard) {
+    const ShardState s = shard_state(dir / "shards" / std::to_string(shard));
+    const std::string job = job_of.count(shard) ? job_of.at(shard) : std::string("-");
+    out << shard << " | " << s.held << " / " << (s.exists ? std::to_string(s.expected) : std::string("?")) << " | "
+        << s.errors << " | " << job << " | " << (job == "-" ? std::string("-") : state_of(job)) << "\n";
+    held += s.held;
+    errors += s.errors;
+  }
+  const json& last = record.at("submissions").back();
+  out << "all: " << held << " / " << record.value("episodes", json(0)).dump() << " episodes done, " << errors
+      << " error rows; merge job "
+      << last.at("merge").get<std::string>() << ": " << state_of(last.at("merge").get<std::string>()) << "\n";
+  const ShardState merged = shard_state(dir / "merged");
+  if (merged.exists) out << "merged: " << merged.held << " / " << merged.expected << " episodes\n";
+  return 0;
+}
+
+}  // namespace hipbot::experiments
