@@ -137,6 +137,8 @@ if(NOT HIPBOT_SANITIZE)
   add_test(NAME slurm_sweep
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep.sh ${HIPBOT_CLI} ${PROJECT_SOURCE_DIR})
   set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+  add_test(NAME slurm_dry_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_dry_run.sh ${HIPBOT_CLI} ${PROJECT_SOURCE_DIR})
 endif()
 
 # Its own binary: it interposes malloc to count allocations, which AddressSanitizer owns.
