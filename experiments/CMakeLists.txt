@@ -15,6 +15,7 @@ hipbot_module(experiments
     plugin_list.cc
     plugin_loader.cc
     slurm.cc
+    solver_listing.cc
   PUBLIC_DEPS hipbot::solvers hipbot::blending hipbot::envs
   PRIVATE_DEPS yaml-cpp ${CMAKE_DL_LIBS} OpenSSL::Crypto
 )

@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmarks
   python3-numpy python3-matplotlib python3-pot python3-yaml  # POT script, plots, reports
+  pybind11-dev python3-dev python3-pytest  # the Python package and its tests
   clang libclang-rt-14-dev  # the AddressSanitizer/UBSan configuration
 )
 if [ "${1:-}" = "--slurm" ]; then

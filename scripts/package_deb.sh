@@ -27,4 +27,7 @@ cd "$work"
 "$hipbot" experiment "$work/root/usr/share/hipbot/configs/quick.yaml" --out "$work/quick" --jobs "$(nproc)" | tail -1
 grep -q -- '-march=x86-64-v2' "$work/quick/meta.json" || { echo "package_deb: meta.json does not record -march=x86-64-v2" >&2; exit 1; }
 "$hipbot" report "$work/quick" | head -3
+# The Python package it carries, imported from there.
+PYTHONPATH="$work/root/usr/lib/python3/dist-packages" /usr/bin/python3 -c \
+  'import hipbot; r = hipbot.solve([[0, 1], [1, 0]], a=[0.5, 0.5], b=[0.5, 0.5], reg=0.1, reg_m=1.0); assert r.converged, r.message; print("python:", r)'
 echo "package_deb: ok"

@@ -44,7 +44,7 @@ else
 fi
 check "HIPBOT_DATA_DIR is used when set" 1 "/nonexistent/panda.yaml: no such file \(data folder from HIPBOT_DATA_DIR\)" -- \
   env HIPBOT_DATA_DIR=/nonexistent "$hipbot" run --env panda --seed 1
-check "HIPBOT_DATA_DIR pointing at a data folder" 0 "planning: [0-9]+ plans" -- \
+check "HIPBOT_DATA_DIR pointing at a data folder" 0 "D2G [0-9.]+ m" -- \
   env HIPBOT_DATA_DIR="$prefix/share/hipbot" "$hipbot" run --env panda --method rmpflow --seed 1 --set panda.max_steps=50
 check "a Panda episode from the copy" 0 "planning: [0-9]+ plans" -- \
   "$hipbot" run --env panda --method hipbot --seed 1 --set panda.max_steps=300
@@ -55,6 +55,8 @@ check "the quick sweep from the copy" 0 "episodes in the experiment" -- \
 check "its meta.json names no source folder" 0 "\"commit\"" -- \
   bash -c "! grep -F '$source_dir' '$work/quick/meta.json' && cat '$work/quick/meta.json'"
 check "the plot scripts are installed" 0 "plot_sweep.py" -- ls "$prefix/share/hipbot/scripts"
+check "the Python package from the copy" 0 "converged" -- env PYTHONPATH="$prefix/lib/python3/dist-packages" \
+  /usr/bin/python3 -c 'import hipbot; print(hipbot.solve([[0, 1], [1, 0]], a=[0.5, 0.5], b=[0.5, 0.5], reg=0.1, reg_m=1.0))'
 
 # The example plugins, built against the copy.
 for example in custom_solver equal_share_blender swaying_corridor_world; do

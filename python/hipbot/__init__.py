@@ -1,0 +1,149 @@
+"""hipbot: hierarchical policy blending as optimal transport, from Python.
+
+numpy in, numpy out: the same solvers, the same shared evaluator and the same closed loop as the
+`hipbot` tool (a C++ library; this package is a thin layer over it).
+
+    import numpy as np, hipbot
+    r = hipbot.solve(C, a=a, b=b, reg=0.05, reg_m=1.0)          # sinkhorn_unbalanced
+    r.status, r.plan, r.objective, r.potentials
+    hipbot.solve(C, a=a, b=b, reg=0.05, reg_m=1.0, warm_start=r)  # from r's potentials
+
+Arguments after C are keyword-only: POT's order is (a, b, M), and a positional swap of a and b
+would pass silently on square problems. C, a and b may be any array-like; float64 arrays are read
+in either memory order with one copy of C, other dtypes are converted to float64 first.
+Bad input raises ValueError with the library's "field: reason". The GIL is released while the
+C++ side runs, so several Python threads can solve at once.
+"""
+import json
+import math
+import os
+import tempfile
+
+from . import _core
+
+__all__ = ["solve", "evaluate", "solvers", "register_solver", "compare", "agree", "run", "experiment",
+           "report", "Result"]
+
+Result = _core.Result
+inf = math.inf
+
+
+def solve(C, *, a, b, reg, reg_m=inf, solver="sinkhorn_unbalanced", warm_start=None, **options):
+    """Solves the OT problem of solvers/ot_problem.h (objective and signs there).
+
+    reg: entropic regularisation (0: the exact LP); reg_m: a number (both marginals), inf
+    (balanced) or a pair (a side, b side); options: max_iter, tol, time_limit_s, trace and the
+    solver's own keys (`solvers()` lists them). warm_start: a Result or a pair (f, g).
+    Returns a Result: plan, status, message, iterations, objective, transport_cost,
+    optimality_residual, marginal_residual, time_s, potentials (f, g)."""
+    return _core.solve(C, a, b, reg, reg_m, solver, warm_start, options)
+
+
+def evaluate(P, *, C, a, b, reg, reg_m=inf):
+    """The shared evaluator on a plan P: transport_cost, objective, optimality_residual
+    (unbalanced), marginal_residual, residual_rounding."""
+    return _core.evaluate(P, C, a, b, reg, reg_m)
+
+
+def solvers():
+    """The registry: every solver with its origin, capabilities and options, as `hipbot solvers
+    --json` lists them ({"common_options": [...], "solvers": [...]})."""
+    return json.loads(_core.solvers_json())
+
+
+def register_solver(name, fn, capabilities):
+    """Adds a solver written in Python to the C++ registry, where compare, agree and HiPBOT
+    episodes (hipbot.run) find it by name like any other.
+
+    fn(C, a, b, reg, reg_m_a, reg_m_b, options) returns the plan (an n x m array), or a dict with
+    "plan" and optionally "status" (a status name), "message", "iterations", "f" and "g". Its
+    plan is scored by the shared evaluator, so a "converged" it cannot back is reported stalled.
+    capabilities: {"problems": ["unbalanced entropic", "balanced entropic", "balanced exact (LP)"],
+    "summary": text, "max_entries": int}. The `hipbot` command-line tool never sees these
+    solvers (they live in this process), and sweeps, which run episodes in forked worker
+    processes, refuse them (run them one by one with hipbot.run)."""
+    caps = dict(capabilities)
+    problems = caps.pop("problems", None)
+    summary = caps.pop("summary", "a solver written in Python")
+    max_entries = caps.pop("max_entries", 0)
+    if caps:
+        raise ValueError("capabilities: unknown keys " + ", ".join(sorted(caps)))
+    if not problems:
+        raise ValueError("capabilities.problems: must name at least one problem class")
+    _core.register_solver(name, fn, list(problems), summary, int(max_entries))
+
+
+def _rows(rows):
+    try:
+        import pandas
+    except ImportError:
+        return rows
+    return pandas.DataFrame(rows)
+
+
+def compare(seed=0):
+    """Every registered solver (Python ones included) on hipbot compare's seeded problems: rows as
+    dicts (a pandas DataFrame where pandas is importable)."""
+    return _rows(json.loads(_core.compare_json(int(seed))))
+
+
+def agree(problems, solvers=None):
+    """Solves recorded OT problems (a `hipbot run --record-costs` file, or a list of problem
+    dicts in the `hipbot solve` format) with every solver, or those named, and compares them.
+    Returns the agreement report as a dict."""
+    if isinstance(problems, (str, os.PathLike)):
+        with open(problems) as f:
+            lines = f.read()
+    else:
+        lines = "\n".join(json.dumps(p) for p in problems)
+    return json.loads(_core.agree_json(lines, list(solvers or [])))
+
+
+def _set_dotted(tree, key, value):
+    node = tree
+    parts = key.split(".")
+    for part in parts[:-1]:
+        node = node.setdefault(part, {})
+    node[parts[-1]] = value
+
+
+def run(env="box", method="hipbot", config=None, trajectory=False, **keys):
+    """One episode, as `hipbot run --json`: returns its metrics row (a dict).
+
+    config: a run config tree (dict, as a run file); keys: dotted run-config keys with "__" for
+    "." (e.g. rollout__horizon=5, hipbot__solver="pot_sinkhorn", seed=3). trajectory=True also
+    returns the trajectory as a dict of numpy arrays (the world's trajectory columns)."""
+    tree = json.loads(json.dumps(config or {}))
+    tree["env"] = env
+    tree["method"] = method
+    for key, value in keys.items():
+        _set_dotted(tree, key.replace("__", "."), value)
+    if not trajectory:
+        return json.loads(_core.run_json(json.dumps(tree), ""))
+    import numpy
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "trajectory.csv")
+        row = json.loads(_core.run_json(json.dumps(tree), path))
+        table = numpy.genfromtxt(path, delimiter=",", names=True)
+    return row, {name: table[name] for name in table.dtype.names}
+
+
+def experiment(config, out, jobs=1):
+    """Runs an experiment sweep (README "Experiments") into the results folder `out`, resuming
+    what it holds. config: an experiment file's path, or the experiment as a dict. Returns
+    {"episodes": in the experiment, "ran": run now}. Episodes run in forked worker processes,
+    so an experiment naming a solver registered from Python is refused (ValueError)."""
+    if isinstance(config, (str, os.PathLike)):
+        with open(config) as f:
+            text = f.read()
+        folder = os.path.dirname(os.path.abspath(config))
+    else:
+        text = json.dumps(config)  # JSON is YAML
+        folder = os.getcwd()
+    return json.loads(_core.experiment_json(text, folder, os.fspath(out), int(jobs)))
+
+
+def report(folder):
+    """The report of a results folder (`hipbot report --json`): its groups as rows (dicts, or a
+    pandas DataFrame where pandas is importable)."""
+    return _rows(json.loads(_core.report_json(os.fspath(folder)))["groups"])

@@ -1,0 +1,88 @@
+"""A solver written in Python, registered into the C++ registry: used by compare, agree and HiPBOT
+episodes like any other; refused by sweeps."""
+import numpy as np
+import ot
+import pytest
+
+import hipbot
+
+
+def pot_sinkhorn(C, a, b, reg, reg_m_a, reg_m_b, options):
+    plan = ot.sinkhorn_unbalanced(a, b, C, reg, reg_m_a, numItermax=1000000, stopThr=1e-13)
+    return {"plan": plan, "message": "POT's sinkhorn_unbalanced"}
+
+
+def broken(C, a, b, reg, reg_m_a, reg_m_b, options):
+    raise RuntimeError("out of ideas")
+
+
+hipbot.register_solver("pot_sinkhorn", pot_sinkhorn,
+                       {"problems": ["unbalanced entropic"], "summary": "POT's sinkhorn_unbalanced"})
+hipbot.register_solver("broken_python", broken, {"problems": ["unbalanced entropic"]})
+
+
+def test_listed_with_its_origin():
+    entry = [s for s in hipbot.solvers()["solvers"] if s["name"] == "pot_sinkhorn"][0]
+    assert entry["origin"] == "python" and entry["problems"] == ["unbalanced entropic"]
+
+
+def test_scored_by_the_shared_evaluator(rng):
+    C = rng.uniform(size=(12, 2))
+    a, b = np.full(12, 1.0), np.full(2, 1.0)
+    ours = hipbot.solve(C, a=a, b=b, reg=0.05, reg_m=1.0, tol=1e-10, max_iter=100000)
+    theirs = hipbot.solve(C, a=a, b=b, reg=0.05, reg_m=1.0, solver="pot_sinkhorn", tol=1e-10)
+    assert theirs.solver == "pot_sinkhorn" and theirs.status in ("converged", "stalled")
+    assert np.abs(theirs.plan - ours.plan).max() < 1e-8 * ours.plan.sum()
+    assert theirs.objective == pytest.approx(ours.objective, rel=1e-9)
+
+
+def test_a_python_exception_is_a_failed_solve(rng):
+    r = hipbot.solve(rng.uniform(size=(3, 2)), a=np.ones(3), b=np.ones(2), reg=0.1, reg_m=1.0,
+                     solver="broken_python")
+    assert r.status == "numerical_failure" and "out of ideas" in r.message and r.plan is None
+
+
+def test_inside_compare():
+    rows = hipbot.compare()
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    mine = [r for r in rows if r["solver"] == "pot_sinkhorn"]
+    assert mine and all(r["status"] in ("converged", "stalled") for r in mine)
+
+
+@pytest.mark.parametrize("mode", ["sync", "async-sim", "async-real"])
+def test_inside_a_hipbot_episode(mode):
+    # async-real: the planner on its own thread calls into Python while the world runs 8x real time.
+    timing = {"episode__real_time_factor": 8.0} if mode == "async-real" else {}
+    builtin = hipbot.run(env="corridor", method="hipbot", seed=3, episode__mode=mode, **timing)
+    python = hipbot.run(env="corridor", method="hipbot", seed=3, episode__mode=mode,
+                        hipbot__solver="pot_sinkhorn", **timing)
+    assert python["plans"] > 0 and python["plan_fallbacks"] == 0
+    assert python["success"] == builtin["success"]
+    if mode == "sync":  # one agent: the plan is a per-column softmax, the same for both solvers
+        assert python["steps"] == builtin["steps"]
+
+
+def test_agree_on_problems():
+    lines = []
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        C = rng.uniform(size=(6, 1))
+        lines.append({"C": C.tolist(), "a": [1.0] * 6, "b": [1.0], "reg": 0.1, "reg_m": 1.0,
+                      "solver": "sinkhorn_unbalanced"})
+    report = hipbot.agree(lines, solvers=["sinkhorn_unbalanced", "pot_sinkhorn"])
+    assert report["problems"] == 5
+    by_name = {s["solver"]: s for s in report["solvers"]}
+    assert by_name["pot_sinkhorn"]["max_beta_difference"] < 1e-8
+
+
+def test_sweeps_refuse_python_solvers(tmp_path):
+    config = {"name": "python_sweep", "base": {"env": "corridor", "method": "hipbot",
+                                               "hipbot": {"solver": "pot_sinkhorn"}}}
+    with pytest.raises(ValueError, match="names the Python solver 'pot_sinkhorn'"):
+        hipbot.experiment(config, tmp_path / "out")
+    config["base"]["hipbot"]["solver"] = "sinkhorn_unbalanced"
+    config["seeds"] = {"count": 2}
+    assert hipbot.experiment(config, tmp_path / "out", jobs=2) == {"episodes": 2, "ran": 2}
+    rows = hipbot.report(tmp_path / "out")
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    assert rows[0]["episodes"] == 2
