@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -157,6 +158,25 @@ PyResult solve(const py::object& C, const py::object& a, const py::object& b, co
   }
   if (out.result.status == solvers::Status::kInvalidInput) refuse(out.result.message);
   return out;
+}
+
+// Wall times of `repeats` C++ solves of one problem (Solver::solve only: no conversion), for the
+// package's benchmark (examples/python/bench.py) to set the Python call's overhead against.
+std::vector<double> time_solve(const py::object& C, const py::object& a, const py::object& b, const py::object& reg,
+                               const py::object& reg_m, const std::string& solver, const py::dict& options,
+                               int repeats) {
+  const solvers::OtProblem problem = problem_from(C, a, b, reg, reg_m, py::none());
+  const solvers::SolverOptions solver_options = options_from(options);
+  const solvers::Solver* backend = solvers::SolverRegistry::instance().find(solver);
+  if (backend == nullptr) refuse("solver: unknown solver '" + solver + "'");
+  std::vector<double> times;
+  py::gil_scoped_release release;
+  for (int k = 0; k < repeats; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const solvers::OtResult result = backend->solve(problem, solver_options);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return times;
 }
 
 py::dict evaluate(const py::object& P, const py::object& C, const py::object& a, const py::object& b,
@@ -390,4 +410,6 @@ PYBIND11_MODULE(_core, m) {
   m.def("experiment_json", &experiment_json, py::arg("text"), py::arg("plugin_dir"), py::arg("out"), py::arg("jobs"));
   m.def("report_json", &report_json, py::arg("dir"));
   m.def("shared_fixtures", &shared_fixtures);
+  m.def("time_solve", &time_solve, py::arg("C"), py::arg("a"), py::arg("b"), py::arg("reg"), py::arg("reg_m"),
+        py::arg("solver"), py::arg("options"), py::arg("repeats"));
 }
