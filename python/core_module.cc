@@ -92,7 +92,7 @@ solvers::OptionValue option_value(const py::handle& value, const std::string& ke
   refuse("options." + key + ": must be a bool, a number or a string");
 }
 
-solvers::SolverOptions options_from(const py::dict& given) {
+solvers::SolverOptions options_from(const py::dict& given) {  // py::kwargs is a dict
   solvers::SolverOptions options;
   for (const auto& [key_object, value] : given) {
     const std::string key = py::str(key_object);
@@ -148,7 +148,7 @@ solvers::OtProblem problem_from(const py::handle& C, const py::handle& a, const 
 
 PyResult solve(const py::object& C, const py::object& a, const py::object& b, const py::object& reg,
                const py::object& reg_m, const std::string& solver, const py::object& warm_start,
-               const py::dict& options) {
+               const py::kwargs& options) {
   const solvers::OtProblem problem = problem_from(C, a, b, reg, reg_m, warm_start);
   const solvers::SolverOptions solver_options = options_from(options);
   PyResult out;
@@ -397,8 +397,18 @@ PYBIND11_MODULE(_core, m) {
         return "<hipbot.Result " + r.result.solver + " " + std::string(to_string(r.result.status)) + ": " +
                r.result.message + ">";
       });
-  m.def("solve", &solve, py::arg("C"), py::arg("a"), py::arg("b"), py::arg("reg"), py::arg("reg_m"),
-        py::arg("solver"), py::arg("warm_start"), py::arg("options"));
+  // Keyword-only after C, bound here rather than wrapped in Python: the call is the package's hot
+  // path (a wrapper frame and its keyword dict cost about a microsecond on an 8 x 1 blend).
+  m.def("solve", &solve, py::arg("C"), py::kw_only(), py::arg("a"), py::arg("b"), py::arg("reg"),
+        py::arg("reg_m") = std::numeric_limits<double>::infinity(), py::arg("solver") = "sinkhorn_unbalanced",
+        py::arg("warm_start") = py::none(),
+        R"doc(Solves the OT problem of solvers/ot_problem.h (objective and signs there).
+
+reg: entropic regularisation (0: the exact LP); reg_m: a number (both marginals), inf (balanced)
+or a pair (a side, b side); further keywords are options: max_iter, tol, time_limit_s, trace and
+the solver's own keys (hipbot.solvers() lists them). warm_start: a Result or a pair (f, g).
+Returns a Result: plan, status, message, iterations, objective, transport_cost,
+optimality_residual, marginal_residual, time_s, potentials (f, g).)doc");
   m.def("evaluate", &evaluate, py::arg("P"), py::arg("C"), py::arg("a"), py::arg("b"), py::arg("reg"),
         py::arg("reg_m"));
   m.def("register_solver", &register_solver, py::arg("name"), py::arg("fn"), py::arg("problems"),

@@ -28,15 +28,7 @@ Result = _core.Result
 inf = math.inf
 
 
-def solve(C, *, a, b, reg, reg_m=inf, solver="sinkhorn_unbalanced", warm_start=None, **options):
-    """Solves the OT problem of solvers/ot_problem.h (objective and signs there).
-
-    reg: entropic regularisation (0: the exact LP); reg_m: a number (both marginals), inf
-    (balanced) or a pair (a side, b side); options: max_iter, tol, time_limit_s, trace and the
-    solver's own keys (`solvers()` lists them). warm_start: a Result or a pair (f, g).
-    Returns a Result: plan, status, message, iterations, objective, transport_cost,
-    optimality_residual, marginal_residual, time_s, potentials (f, g)."""
-    return _core.solve(C, a, b, reg, reg_m, solver, warm_start, options)
+solve = _core.solve  # hipbot.solve(C, *, a, b, reg, reg_m=inf, solver=..., warm_start=None, **options)
 
 
 def evaluate(P, *, C, a, b, reg, reg_m=inf):
