@@ -38,14 +38,23 @@ using Array = py::array_t<double, py::array::forcecast>;
 [[noreturn]] void refuse(const std::string& message) { throw py::value_error(message); }
 
 // One copy, whatever the memory order: a strided view of the numpy data assigned to a MatrixXd.
-Eigen::MatrixXd matrix_from(const py::handle& object, const char* field) {
+// `object` as a float64 array of `ndim` dimensions (converted when it is another dtype or a list).
+Array array_from(const py::handle& object, const char* field, py::ssize_t ndim) {
   Array array;
   try {
     array = Array::ensure(object);
   } catch (const py::error_already_set&) {
   }
-  if (!array) refuse(std::string(field) + ": must be a 2-D array of numbers");
-  if (array.ndim() != 2) refuse(std::string(field) + ": must be a 2-D array (got " + std::to_string(array.ndim()) + "-D)");
+  const std::string shape = std::to_string(ndim) + "-D array";
+  if (!array) refuse(std::string(field) + ": must be a " + shape + " of numbers");
+  if (array.ndim() != ndim) {
+    refuse(std::string(field) + ": must be a " + shape + " (got " + std::to_string(array.ndim()) + "-D)");
+  }
+  return array;
+}
+
+Eigen::MatrixXd matrix_from(const py::handle& object, const char* field) {
+  const Array array = array_from(object, field, 2);
   using Strides = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
   const auto item = static_cast<py::ssize_t>(sizeof(double));
   const Eigen::Map<const Eigen::MatrixXd, 0, Strides> view(array.data(), array.shape(0), array.shape(1),
@@ -54,13 +63,7 @@ Eigen::MatrixXd matrix_from(const py::handle& object, const char* field) {
 }
 
 Eigen::VectorXd vector_from(const py::handle& object, const char* field) {
-  Array array;
-  try {
-    array = Array::ensure(object);
-  } catch (const py::error_already_set&) {
-  }
-  if (!array) refuse(std::string(field) + ": must be a 1-D array of numbers");
-  if (array.ndim() != 1) refuse(std::string(field) + ": must be a 1-D array (got " + std::to_string(array.ndim()) + "-D)");
+  const Array array = array_from(object, field, 1);
   const auto item = static_cast<py::ssize_t>(sizeof(double));
   return Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<>>(array.data(), array.shape(0),
                                                                     Eigen::InnerStride<>(array.strides(0) / item));

@@ -10,22 +10,8 @@
 set -euo pipefail
 build_dir="$(realpath "$1")"
 source_dir="$(realpath "$2")"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check DESCRIPTION EXPECTED_CODE PATTERN -- COMMAND...
-  local what="$1" want="$2" pattern="$3"
-  shift 4
-  local code=0
-  "$@" >"$work/out" 2>&1 || code=$?
-  if [ "$code" != "$want" ] || ! grep -qE -- "$pattern" "$work/out"; then
-    echo "FAILED: $what (exit $code, wanted $want; pattern $pattern)"
-    sed 's/^/  | /' "$work/out" | tail -20
-    failures=$((failures + 1))
-  else
-    echo "ok: $what"
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../cli_check.sh"
+cli_check_start
 
 cmake --install "$build_dir" --prefix "$work/first" >/dev/null
 cp -a "$work/first" "$work/prefix"
@@ -99,5 +85,4 @@ check "meta.json records the three plugins with their SHA-256" 0 "$(sha256sum "$
   cat "$work/study/out/meta.json"
 check "hipbot report reads the folder (its plugins from meta.json's plugin_dir)" 0 "^2 of 2 episodes" -- \
   "$hipbot" report "$work/study/out"
-echo "$failures failures"
-[ "$failures" -eq 0 ]
+cli_check_finish

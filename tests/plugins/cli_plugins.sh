@@ -4,22 +4,8 @@
 set -euo pipefail
 hipbot="$1" good="$2" forged="$3" taken="$4"
 good_real="$(realpath "$good")"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check DESCRIPTION EXPECTED_CODE PATTERN -- COMMAND...
-  local what="$1" want="$2" pattern="$3"
-  shift 4
-  local code=0
-  "$@" >"$work/out" 2>&1 || code=$?
-  if [ "$code" != "$want" ] || ! grep -qE -- "$pattern" "$work/out"; then
-    echo "FAILED: $what (exit $code, wanted $want; pattern $pattern)"
-    sed 's/^/  | /' "$work/out" | head -20
-    failures=$((failures + 1))
-  else
-    echo "ok: $what"
-  fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../cli_check.sh"
+cli_check_start
 
 listing="\"name\":\"test_plugin_sinkhorn\",\"options\":\[[^]]*\],\"origin\":\"$good_real\""
 check "--plugin before the subcommand" 0 "$listing" -- "$hipbot" --plugin "$good" solvers --json
@@ -63,5 +49,4 @@ check "a missing plugin in a run file" 2 "plugins\[0\]: plugin .*plugins/missing
   "$hipbot" run --config "$work/files/run.yaml"
 check "a missing plugin folder" 2 "HIPBOT_PLUGIN_PATH: $work/nowhere is not a folder" -- \
   env HIPBOT_PLUGIN_PATH="$work/nowhere" "$hipbot" solvers
-echo "$failures failures"
-[ "$failures" -eq 0 ]
+cli_check_finish
