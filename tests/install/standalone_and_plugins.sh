@@ -10,7 +10,8 @@
 set -euo pipefail
 build_dir="$(realpath "$1")"
 source_dir="$(realpath "$2")"
-source "$(dirname "${BASH_SOURCE[0]}")/../cli_check.sh"
+tests_dir="$(dirname "$(dirname "$(realpath "${BASH_SOURCE[0]}")")")"
+source "$tests_dir/cli_check.sh"
 cli_check_start
 
 cmake --install "$build_dir" --prefix "$work/first" >/dev/null

@@ -4,7 +4,8 @@
 set -euo pipefail
 hipbot="$1" good="$2" forged="$3" taken="$4"
 good_real="$(realpath "$good")"
-source "$(dirname "${BASH_SOURCE[0]}")/../cli_check.sh"
+tests_dir="$(dirname "$(dirname "$(realpath "${BASH_SOURCE[0]}")")")"
+source "$tests_dir/cli_check.sh"
 cli_check_start
 
 listing="\"name\":\"test_plugin_sinkhorn\",\"options\":\[[^]]*\],\"origin\":\"$good_real\""
