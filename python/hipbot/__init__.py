@@ -82,13 +82,15 @@ def compare(seed=0):
 def agree(problems, solvers=None):
     """Solves recorded OT problems (a `hipbot run --record-costs` file, or a list of problem
     dicts in the `hipbot solve` format) with every solver, or those named, and compares them.
-    Returns the agreement report as a dict."""
+    Returns one row per solver, as `hipbot agree --json` has them (problems, converged, times,
+    plan, beta and objective differences to each problem's reference, beta_difference_to every
+    other solver): dicts, or a pandas DataFrame where pandas is importable."""
     if isinstance(problems, (str, os.PathLike)):
         with open(problems) as f:
             lines = f.read()
     else:
         lines = "\n".join(json.dumps(p) for p in problems)
-    return json.loads(_core.agree_json(lines, list(solvers or [])))
+    return _rows(json.loads(_core.agree_json(lines, list(solvers or [])))["solvers"])
 
 
 def _set_dotted(tree, key, value):

@@ -69,9 +69,10 @@ def test_agree_on_problems():
         C = rng.uniform(size=(6, 1))
         lines.append({"C": C.tolist(), "a": [1.0] * 6, "b": [1.0], "reg": 0.1, "reg_m": 1.0,
                       "solver": "sinkhorn_unbalanced"})
-    report = hipbot.agree(lines, solvers=["sinkhorn_unbalanced", "pot_sinkhorn"])
-    assert report["problems"] == 5
-    by_name = {s["solver"]: s for s in report["solvers"]}
+    rows = hipbot.agree(lines, solvers=["sinkhorn_unbalanced", "pot_sinkhorn"])
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    by_name = {row["solver"]: row for row in rows}
+    assert by_name["pot_sinkhorn"]["problems"] == 5
     assert by_name["pot_sinkhorn"]["max_beta_difference"] < 1e-8
 
 
