@@ -61,13 +61,6 @@ std::vector<std::string> free_names(const Entries& entries, const char* kind, Na
   return names;
 }
 
-std::string solver_origin(const std::string& name) {
-  for (const auto& entry : solvers::SolverRegistry::instance().entries()) {
-    if (entry.name == name) return entry.origin;
-  }
-  return {};
-}
-
 }  // namespace
 
 PluginLoader& PluginLoader::instance() {
@@ -112,18 +105,19 @@ const LoadedPlugin& PluginLoader::load(const std::string& path) {
   }
 
   LoadedPlugin plugin{canonical, sha256_of_file(canonical), {}, {}, {}};
+  auto& solver_registry = solvers::SolverRegistry::instance();
   auto& blenders = blending::BlenderRegistry::instance();
   auto& worlds = blending::WorldRegistry::instance();
   plugin.solvers = free_names(
-      registrar.solvers_, "solver", [](const solvers::Solver& s) { return s.name(); }, solver_origin,
-      canonical);
+      registrar.solvers_, "solver", [](const solvers::Solver& s) { return s.name(); },
+      [&](const std::string& name) { return solver_registry.origin(name); }, canonical);
   plugin.blenders = free_names(
       registrar.blenders_, "blender", [](const blending::BlenderType& b) { return b.info().name; },
       [&](const std::string& name) { return blenders.origin(name); }, canonical);
   plugin.worlds = free_names(
       registrar.worlds_, "world", [](const blending::World& w) { return w.info().name; },
       [&](const std::string& name) { return worlds.origin(name); }, canonical);
-  for (auto& solver : registrar.solvers_) solvers::SolverRegistry::instance().add(std::move(solver), canonical);
+  for (auto& solver : registrar.solvers_) solver_registry.add(std::move(solver), canonical);
   for (auto& blender : registrar.blenders_) blenders.add(std::move(blender), canonical);
   for (auto& world : registrar.worlds_) worlds.add(std::move(world), canonical);
   loaded_.push_back(std::move(plugin));

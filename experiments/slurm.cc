@@ -131,10 +131,15 @@ ShardState shard_state(const fs::path& dir) {
   return s;
 }
 
-size_t shard_size(const Experiment& experiment, int shard, int tasks) {
-  size_t count = 0;
-  for (size_t k = static_cast<size_t>(shard - 1); k < experiment.size(); k += static_cast<size_t>(tasks)) ++count;
-  return count;
+// The array task ("<array>_<shard>") of each shard's latest submission recorded in slurm.json.
+std::map<int, std::string> latest_job_of_shard(const json& record) {
+  std::map<int, std::string> jobs;
+  for (const json& submission : record.value("submissions", json::array())) {
+    for (const json& shard : submission.at("shards")) {
+      jobs[shard.get<int>()] = submission.at("array").get<std::string>() + "_" + std::to_string(shard.get<int>());
+    }
+  }
+  return jobs;
 }
 
 // Seconds one episode takes here (the first of the experiment), for the default --time.
@@ -182,12 +187,7 @@ int submit_slurm_sweep(const Experiment& experiment, const std::string& config_p
   }
 
   // Which shards need a task: not complete, and not still queued unless forced.
-  std::map<int, std::string> recorded_job;  // shard -> "array_index" of its latest submission
-  for (const json& submission : record.value("submissions", json::array())) {
-    for (const json& shard : submission.at("shards")) {
-      recorded_job[shard.get<int>()] = submission.at("array").get<std::string>() + "_" + std::to_string(shard.get<int>());
-    }
-  }
+  const std::map<int, std::string> recorded_job = latest_job_of_shard(record);
   std::vector<std::string> array_ids;
   for (const json& submission : record.value("submissions", json::array())) array_ids.push_back(submission.at("array"));
   const std::map<std::string, std::string> queued = options.dry_run ? std::map<std::string, std::string>{}
@@ -213,7 +213,9 @@ int submit_slurm_sweep(const Experiment& experiment, const std::string& config_p
   std::vector<std::string> sbatch_args = options.sbatch_args;
   if (!has_arg(sbatch_args, "--time") && !has_arg(sbatch_args, "-t")) {
     const double first = time_first_episode(experiment);
-    const double per_task = first * static_cast<double>(shard_size(experiment, 1, tasks));
+    size_t first_shard = 0;  // the largest shard: the first one
+    for (size_t k = 0; k < experiment.size(); ++k) first_shard += in_shard(k, 1, tasks);
+    const double per_task = first * static_cast<double>(first_shard);
     sbatch_args.push_back("--time=" + slurm_minutes(3.0 * per_task + 60.0));
     out << "first episode took " << first << " s here: --time " << slurm_minutes(3.0 * per_task + 60.0)
         << " per task (3x the estimate, at least 10 min; --sbatch-arg=--time=... to choose)\n";
@@ -301,14 +303,11 @@ int print_sweep_status(const std::string& dir_text, std::ostream& out) {
     return 0;
   }
   const int tasks = record.at("tasks").get<int>();
-  std::map<int, std::string> job_of;
+  const std::map<int, std::string> job_of = latest_job_of_shard(record);
   std::vector<std::string> ids;
   for (const json& submission : record.at("submissions")) {
     ids.push_back(submission.at("array"));
     ids.push_back(submission.at("merge"));
-    for (const json& shard : submission.at("shards")) {
-      job_of[shard.get<int>()] = submission.at("array").get<std::string>() + "_" + std::to_string(shard.get<int>());
-    }
   }
   const bool have_squeue = on_path("squeue");
   const std::map<std::string, std::string> queued = queued_states(ids);

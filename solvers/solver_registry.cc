@@ -42,6 +42,12 @@ const SolverRegistry::Entry* SolverRegistry::lookup(std::string_view name) const
   return nullptr;
 }
 
+std::string SolverRegistry::origin(std::string_view name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const Entry* entry = lookup(name);
+  return entry != nullptr ? entry->origin : std::string();
+}
+
 const Solver* SolverRegistry::find(std::string_view name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const Entry* entry = lookup(name);

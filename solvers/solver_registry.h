@@ -37,6 +37,9 @@ class SolverRegistry {
   // Null for unknown and for unavailable names. The pointer stays valid for the registry's life.
   const Solver* find(std::string_view name) const;
   std::vector<Entry> entries() const;  // sorted by name
+  // "built-in", the plugin's path, or empty for an unknown name (as the blender and world
+  // registries answer).
+  std::string origin(std::string_view name) const;
   std::vector<std::string> names() const;
 
   // Solves with the named solver. Unknown name: kInvalidInput, "solver: unknown solver ...";
