@@ -21,6 +21,17 @@ hipbot.register_solver("pot_sinkhorn", pot_sinkhorn,
 hipbot.register_solver("broken_python", broken, {"problems": ["unbalanced entropic"]})
 
 
+@pytest.mark.parametrize("name,capabilities,message", [
+    ("bad_class", {"problems": ["quadratic"]}, "capabilities.problems: unknown problem class 'quadratic'"),
+    ("no_class", {"problems": []}, "capabilities.problems: must name at least one problem class"),
+    ("typo", {"problems": ["unbalanced entropic"], "sumary": "x"}, "capabilities: unknown keys sumary"),
+    ("pot_sinkhorn", {"problems": ["unbalanced entropic"]}, "name: .*already registered"),
+])
+def test_bad_registrations_raise_value_error_naming_the_field(name, capabilities, message):
+    with pytest.raises(ValueError, match=message):
+        hipbot.register_solver(name, pot_sinkhorn, capabilities)
+
+
 def test_listed_with_its_origin():
     entry = [s for s in hipbot.solvers()["solvers"] if s["name"] == "pot_sinkhorn"][0]
     assert entry["origin"] == "python" and entry["problems"] == ["unbalanced entropic"]

@@ -48,6 +48,12 @@ check "a missing plugin" 2 "plugin $work/none.so: no such file" -- "$hipbot" --p
 sed -i 's#plugins/good.so#plugins/missing.so#' "$work/files/run.yaml"
 check "a missing plugin in a run file" 2 "plugins\[0\]: plugin .*plugins/missing.so: no such file" -- \
   "$hipbot" run --config "$work/files/run.yaml"
+printf 'plugins: plugins/good.so\nenv: corridor\n' >"$work/files/not_a_list.yaml"
+check "plugins: that is not a list" 2 "^plugins: must be a list of paths" -- \
+  "$hipbot" run --config "$work/files/not_a_list.yaml"
+printf 'plugins: [""]\nenv: corridor\n' >"$work/files/empty_entry.yaml"
+check "an empty plugins: entry" 2 "^plugins\[0\]: must be a path" -- \
+  "$hipbot" run --config "$work/files/empty_entry.yaml"
 check "a missing plugin folder" 2 "HIPBOT_PLUGIN_PATH: $work/nowhere is not a folder" -- \
   env HIPBOT_PLUGIN_PATH="$work/nowhere" "$hipbot" solvers
 cli_check_finish
