@@ -5,6 +5,14 @@ namespace hipbot::blending {
 const NameTable<AgentCombination> kAgentCombinationNames{{AgentCombination::kArgmin, "argmin"},
                                                          {AgentCombination::kPaperSum, "paper_sum"}};
 
+const NameTable<AgentMass> kAgentMassNames{{AgentMass::kPlan, "plan"}, {AgentMass::kPerAgent, "per_agent"}};
+
+void apply_agent_mass(AgentMass mass, double column_mass, experts::ConfigRmp& agent) {
+  if (mass == AgentMass::kPlan || !(column_mass > 0.0)) return;
+  agent.f /= column_mass;
+  agent.M /= column_mass;
+}
+
 experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff) {
   const int dof = count == 0 ? 0 : static_cast<int>(agents[0].f.size());

@@ -18,6 +18,22 @@ enum class AgentCombination { kArgmin, kPaperSum };
 extern const NameTable<AgentCombination> kAgentCombinationNames;
 inline std::string_view to_string(AgentCombination combination) { return name_of(kAgentCombinationNames, combination); }
 
+// What agent j's column mass s_j = sum_i beta_ij means to the combination. A UOT plan's
+// columns carry different masses (on MEMA a median factor of 20 between the two agents).
+//   kPlan      keep it: in the argmin an agent weighs s_j times its unit blend (the plan's mass
+//              as the agent's relative confidence)
+//   kPerAgent  divide agent j's RMP by s_j: each agent's blend is a distribution over its
+//              experts, and the agents meet as equals
+// The paper's sum is invariant to either (M_j^+ f_j is unchanged by scaling agent j), and so is
+// a one-agent world.
+enum class AgentMass { kPlan, kPerAgent };
+extern const NameTable<AgentMass> kAgentMassNames;
+inline std::string_view to_string(AgentMass mass) { return name_of(kAgentMassNames, mass); }
+
+// Scales `agent`, blended with a column of beta whose sum is `column_mass`, as `mass` says (a
+// column without mass is left as it is).
+void apply_agent_mass(AgentMass mass, double column_mass, experts::ConfigRmp& agent);
+
 experts::ConfigVector combine_agents(const experts::ConfigRmp* agents, int count,
                                      AgentCombination combination, double relative_cutoff = 1e-9);
 inline experts::ConfigVector combine_agents(const std::vector<experts::ConfigRmp>& agents,

@@ -1,5 +1,7 @@
 #include "envs/mema/dual_arm.h"
 
+#include <algorithm>
+
 #include "envs/panda/joint_integrator.h"
 
 namespace hipbot::envs {
@@ -25,7 +27,16 @@ DualArmKinematics::DualArmKinematics(DualArmModel model)
     : model_(std::move(model)),
       arms_{PandaKinematics(model_.arm, model_.mounts[0]), PandaKinematics(model_.arm, model_.mounts[1])},
       torso_spheres_(model_.torso_spheres.size()) {
-  for (int k = 0; k < kArms; ++k) arm_spheres_[k].resize(model_.arm.spheres.size());
+  const auto& spheres = model_.arm.spheres;
+  std::vector<LinkBound> runs;
+  for (int s = 0; s < static_cast<int>(spheres.size()); ++s) {
+    if (runs.empty() || runs.back().link != spheres[s].link) runs.push_back({Eigen::Vector3d::Zero(), 0.0, spheres[s].link, s, s});
+    runs.back().end = s + 1;
+  }
+  for (int k = 0; k < kArms; ++k) {
+    arm_spheres_[k].resize(spheres.size());
+    link_bounds_[k] = runs;
+  }
 }
 
 DualArmPoint DualArmKinematics::lift(const PointKinematics& local, int arm, double height) const {
@@ -43,6 +54,16 @@ void DualArmKinematics::evaluate(const DualArmVector& q, const DualArmVector& qd
     const auto& local = arms_[k].spheres();
     for (size_t s = 0; s < local.size(); ++s) arm_spheres_[k][s] = lift(local[s], k, q[0]);
     tcps_[k] = lift(arms_[k].tcp(), k, q[0]);
+    for (LinkBound& bound : link_bounds_[k]) {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (int s = bound.first; s < bound.end; ++s) centre += arm_spheres_[k][s].position;
+      bound.centre = centre / (bound.end - bound.first);
+      bound.radius = 0.0;
+      for (int s = bound.first; s < bound.end; ++s) {
+        bound.radius = std::max(bound.radius, (arm_spheres_[k][s].position - bound.centre).norm() +
+                                                  model_.arm.spheres[s].radius);
+      }
+    }
   }
   for (size_t s = 0; s < model_.torso_spheres.size(); ++s) {
     PointKinematics fixed;

@@ -28,6 +28,20 @@ struct DualArmPoint {
   Eigen::Vector3d jdot_qdot = Eigen::Vector3d::Zero();
 };
 
+// A sphere bounding one link's collision spheres [first, end) at the last evaluation: a pair of
+// links whose bounds are far apart has no sphere pair closer, so distance loops skip it whole.
+struct LinkBound {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  int link = 0;
+  int first = 0, end = 0;
+};
+
+// A lower bound on the surface distance of every sphere pair of the two links.
+inline double bound_gap(const LinkBound& a, const LinkBound& b) {
+  return (a.centre - b.centre).norm() - a.radius - b.radius;
+}
+
 struct DualArmModel {
   PandaModel arm;
   // Arm bases in the torso frame: left at +y, right at -y, both facing +x, on a 0.6 m column.
@@ -59,6 +73,8 @@ class DualArmKinematics {
   const std::vector<DualArmPoint>& arm_spheres(int arm) const { return arm_spheres_[arm]; }
   const DualArmPoint& tcp(int arm) const { return tcps_[arm]; }
   const std::vector<DualArmPoint>& torso_spheres() const { return torso_spheres_; }
+  // Arm k's links' bounds, one per run of consecutive spheres on one link, in sphere order.
+  const std::vector<LinkBound>& link_bounds(int arm) const { return link_bounds_[arm]; }
   const DualArmModel& model() const { return model_; }
 
  private:
@@ -67,6 +83,7 @@ class DualArmKinematics {
   DualArmModel model_;
   std::array<PandaKinematics, kArms> arms_;
   std::array<std::vector<DualArmPoint>, kArms> arm_spheres_;
+  std::array<std::vector<LinkBound>, kArms> link_bounds_;
   std::array<DualArmPoint, kArms> tcps_;
   std::vector<DualArmPoint> torso_spheres_;
 };

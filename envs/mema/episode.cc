@@ -20,7 +20,7 @@ class MemaPlant {
   }
   void advance(const Eigen::MatrixXd& beta) {
     world_.step(bank_.action(beta, world_.kinematics(), world_.q(), world_.qd(), scene_of(world_),
-                             evaluator_.params().combination));
+                             evaluator_.params().combination, evaluator_.params().agent_mass));
     const bool collision = world_.in_collision();
     if (collision) ++result_.metrics.collisions;
     for (int arm = 0; arm < kArms; ++arm) error_sum_[arm] += world_.tracking_error(arm);

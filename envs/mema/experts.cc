@@ -63,7 +63,9 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const DualArmKinematics& ki
       task.x = (tcp.position - ref.position) / unit;
       task.J = tcp.jacobian / unit;
       task.xdot = (tcp.jacobian * qd - ref.velocity) / unit;
-      task.Jdot_qdot = tcp.jdot_qdot / unit;
+      // x = tcp - ref(t) has xddot = J qddot + Jdot qdot - ref'': the reference's acceleration is
+      // part of this time-varying task's curvature term (without it the hand lags the circle).
+      task.Jdot_qdot = (tcp.jdot_qdot - params_.reference_feed_forward * ref.acceleration) / unit;
       experts::add_pullback(task, experts::goal_attractor(task.x, task.xdot, params_.tracking), 1.0, rmp);
       return rmp;
     }
@@ -74,14 +76,22 @@ ConfigRmp MemaExpertBank::expert_rmp(int i, int arm, const DualArmKinematics& ki
       }
       return rmp;
     case static_cast<int>(MemaExpert::kOtherArm): {
+      // Sphere pairs in the same order as a plain double loop, links whose bounds are beyond the
+      // cutoff skipped whole (none of their pairs would pass the per-pair test).
       const auto& other = kinematics.arm_spheres(1 - arm);
-      for (size_t s = 0; s < spheres.size(); ++s) {
-        if (links[s].link == 0) continue;
-        for (size_t t = 0; t < other.size(); ++t) {
-          if (links[t].link == 0) continue;
-          const double radii = links[s].radius + links[t].radius;
-          if ((spheres[s].position - other[t].position).norm() - radii > cutoff) continue;
-          add_collision(experts::pair_state(spheres[s], other[t], radii, qd, unit));
+      const auto& own_links = kinematics.link_bounds(arm);
+      const auto& other_links = kinematics.link_bounds(1 - arm);
+      for (const LinkBound& own : own_links) {
+        if (own.link == 0) continue;
+        for (int s = own.first; s < own.end; ++s) {
+          for (const LinkBound& theirs : other_links) {
+            if (theirs.link == 0 || bound_gap(own, theirs) > cutoff) continue;
+            for (int t = theirs.first; t < theirs.end; ++t) {
+              const double radii = links[s].radius + links[t].radius;
+              if ((spheres[s].position - other[t].position).norm() - radii > cutoff) continue;
+              add_collision(experts::pair_state(spheres[s], other[t], radii, qd, unit));
+            }
+          }
         }
       }
       return rmp;
@@ -136,9 +146,10 @@ ConfigRmp MemaExpertBank::agent_rmp(const Eigen::Ref<const Eigen::VectorXd>& bet
 
 DualArmVector MemaExpertBank::action(const Eigen::MatrixXd& beta, const DualArmKinematics& kinematics,
                                      const DualArmVector& q, const DualArmVector& qd, const MemaScene& scene,
-                                     blending::AgentCombination combination) const {
-  const std::array<ConfigRmp, kArms> agents{agent_rmp(beta.col(0), 0, kinematics, q, qd, scene),
-                                                  agent_rmp(beta.col(1), 1, kinematics, q, qd, scene)};
+                                     blending::AgentCombination combination, blending::AgentMass mass) const {
+  std::array<ConfigRmp, kArms> agents{agent_rmp(beta.col(0), 0, kinematics, q, qd, scene),
+                                      agent_rmp(beta.col(1), 1, kinematics, q, qd, scene)};
+  for (int arm = 0; arm < kArms; ++arm) blending::apply_agent_mass(mass, beta.col(arm).sum(), agents[arm]);
   return blending::combine_agents(agents.data(), kArms, combination);
 }
 

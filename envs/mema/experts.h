@@ -16,7 +16,8 @@
 //   8-11 curls          on j's TCP, in the normal space of the direction to its reference (as
 //                       the Panda's): the way around the obstacle that a fixed blend cancels
 // Agent j's RMP is sum_i beta_ij RMP_ij; the agents combine by agent_blend.h (the argmin
-// (sum_j M_j)^+ sum_j f_j by default, or the paper's sum_j M_j^+ f_j).
+// (sum_j M_j)^+ sum_j f_j by default, or the paper's sum_j M_j^+ f_j), each agent weighted by its
+// column's mass or not (blending::AgentMass).
 
 #include <Eigen/Core>
 #include <array>
@@ -45,6 +46,9 @@ struct MemaExpertParams {
   double length_unit = 0.1;       // m per internal unit
   double joint_limit_unit = 0.1;  // rad per internal unit
   experts::GoalAttractorParams tracking{10.0, 1.0, 1.0, 1.0, 10.0, 2.0};
+  // 1: the tracking expert's task carries the reference's acceleration (the exact pullback of
+  // x = tcp - ref(t)); 0: it sees the reference as moving at constant velocity.
+  double reference_feed_forward = 1.0;
   experts::CollisionAvoidanceParams collision;
   experts::CollisionAvoidanceParams joint_limit;
   double velocity_limit_metric = 0.5;
@@ -75,7 +79,8 @@ class MemaExpertBank {
   // The blended action for beta (kMemaExperts x 2), rad/s^2.
   DualArmVector action(const Eigen::MatrixXd& beta, const DualArmKinematics& kinematics,
                              const DualArmVector& q, const DualArmVector& qd,
-                             const MemaScene& scene, blending::AgentCombination combination) const;
+                             const MemaScene& scene, blending::AgentCombination combination,
+                             blending::AgentMass mass) const;
 
  private:
   MemaExpertParams params_;

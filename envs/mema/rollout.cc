@@ -5,7 +5,7 @@
 namespace hipbot::envs {
 
 std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, const Eigen::MatrixXd& beta,
-                                                        const solvers::SolveClock* clock) const {
+                                                        const solvers::SolveClock* clock, int scored_arm) const {
   DualArmKinematics kinematics = world.kinematics();
   DualArmVector q = world.q(), qd = world.qd();
   MemaScene scene = scene_of(world);
@@ -18,11 +18,12 @@ std::array<double, kArms> MemaRolloutEvaluator::rollout(const MemaWorld& world, 
       return {kCut, kCut};
     }
     integrate_dual_arm(kinematics.model(), dt,
-                             bank_.action(beta, kinematics, q, qd, scene, params_.combination), q, qd);
+                             bank_.action(beta, kinematics, q, qd, scene, params_.combination, params_.agent_mass), q, qd);
     move_obstacle(scene.obstacle, dt, world.obstacle_centre_z(), world.config().obstacle_travel);
     for (int arm = 0; arm < kArms; ++arm) scene.references[arm] = world.reference(arm, world.time() + t * dt);
     kinematics.evaluate(q, qd);
     for (int arm = 0; arm < kArms; ++arm) {
+      if (scored_arm >= 0 && arm != scored_arm) continue;
       cost[arm] += step_cost((kinematics.tcp(arm).position - scene.references[arm].position).norm(),
                              arm_clearance(kinematics, arm, scene.obstacle));
     }
@@ -37,7 +38,7 @@ Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world, const 
     Eigen::MatrixXd beta = current_beta;  // the other agent keeps its blend
     beta.col(arm).setZero();
     beta(i, arm) = 1.0;
-    return rollout(world, beta, clock)[arm];
+    return rollout(world, beta, clock, arm)[arm];
   });
 }
 

@@ -5,7 +5,7 @@
 // integrator, the obstacle's known bouncing motion, the references' known trajectories), scored
 // for agent j by blending/rollout_cost.h's step cost with d_t = |tcp_j - ref_j(t)| (w_g is the
 // tracking weight w_t) and clearance_j from arm_clearance (obstacle, other arm, torso, itself,
-// floor). The agents combine by `combination` in rollouts and in the world alike.
+// floor). The agents combine by `combination` and `agent_mass` in rollouts and in the world alike.
 
 #include <Eigen/Core>
 #include <array>
@@ -24,6 +24,7 @@ struct MemaCostParams {
   double collision_weight = 100.0;   // w_c
   double collision_length = 0.02;    // l, m
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
+  blending::AgentMass agent_mass = blending::AgentMass::kPlan;
   int threads = 1;  // rollouts of different (expert, agent) pairs run on this many threads
 };
 
@@ -42,9 +43,10 @@ class MemaRolloutEvaluator {
                       const solvers::SolveClock* clock = nullptr) const;
 
  private:
-  // Both +inf when `clock` (may be null) expired during the rollout.
+  // Each agent's cost (only agent `scored_arm`'s when it is 0 or 1; the other entry is then 0);
+  // both +inf when `clock` (may be null) expired during the rollout.
   std::array<double, kArms> rollout(const MemaWorld& world, const Eigen::MatrixXd& beta,
-                                    const solvers::SolveClock* clock) const;
+                                    const solvers::SolveClock* clock, int scored_arm = -1) const;
 
   const MemaExpertBank& bank_;
   MemaCostParams params_;

@@ -13,6 +13,7 @@ using blending::positive;
 struct MemaUnitConfig {
   MemaWorldConfig world;
   MemaCostParams cost;  // its horizon is the run's rollout.horizon
+  MemaExpertParams experts;
 };
 
 void write_trajectory(const MemaEpisodeResult& result, std::ostream& out) {
@@ -31,7 +32,7 @@ class MemaWorldUnit final : public blending::WorldUnit<MemaUnitConfig> {
   blending::EpisodeOutcome run_episode(const MemaUnitConfig& c, const blending::EpisodeSetup& setup,
                                        blending::Blender& blender) const override {
     const MemaWorld world(DualArmModel{default_panda_model()}, c.world, setup.seed);
-    const MemaExpertBank bank;
+    const MemaExpertBank bank(c.experts);
     MemaCostParams cost = c.cost;
     cost.horizon = setup.horizon;
     const MemaRolloutEvaluator evaluator(bank, cost);
@@ -39,6 +40,7 @@ class MemaWorldUnit final : public blending::WorldUnit<MemaUnitConfig> {
     if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
     return {result.metrics,
             {{"combination", std::string(blending::to_string(c.cost.combination))},
+             {"agent_mass", std::string(blending::to_string(c.cost.agent_mass))},
              {"tracking_error", result.metrics.tracking_error}}};
   }
 };
@@ -68,13 +70,48 @@ std::unique_ptr<blending::World> make_mema_world_unit() {
       .choice("combination", [](C& c) -> blending::AgentCombination& { return c.cost.combination; },
               blending::kAgentCombinationNames,
               "argmin: (sum_j M_j)^+ sum_j f_j; paper_sum: sum_j M_j^+ f_j")
+      .choice("agent_mass", [](C& c) -> blending::AgentMass& { return c.cost.agent_mass; },
+              blending::kAgentMassNames,
+              "plan: an agent weighs its plan column's mass in the argmin; per_agent: each column divided by its sum")
       .number("cost.tracking_weight", [](C& c) -> double& { return c.cost.tracking_weight; }, non_negative(1e6),
               "w_t per m")
       .number("cost.collision_weight", [](C& c) -> double& { return c.cost.collision_weight; }, non_negative(1e6), "w_c")
       .number("cost.collision_length", [](C& c) -> double& { return c.cost.collision_length; }, positive(10.0), "l, m")
       .number("cost.rollout_dt", [](C& c) -> double& { return c.cost.rollout_dt; }, positive(1.0),
               "s per rollout step")
-      .integer<int>("cost.threads", [](C& c) -> int& { return c.cost.threads; }, 1, 256, "rollout threads");
+      .integer<int>("cost.threads", [](C& c) -> int& { return c.cost.threads; }, 1, 256, "rollout threads")
+      .number("experts.length_unit", [](C& c) -> double& { return c.experts.length_unit; }, positive(10.0),
+              "m per internal unit of the task spaces (the RMP parameters below are in it)")
+      .number("experts.tracking.gain", [](C& c) -> double& { return c.experts.tracking.gain; }, non_negative(1e6),
+              "the tracking attractor's gain")
+      .number("experts.tracking.eta", [](C& c) -> double& { return c.experts.tracking.eta; }, non_negative(1e6),
+              "its damping on the velocity relative to the reference")
+      .number("experts.tracking.w_u", [](C& c) -> double& { return c.experts.tracking.w_u; }, positive(1e6),
+              "its metric near the reference")
+      .number("experts.tracking.w_l", [](C& c) -> double& { return c.experts.tracking.w_l; }, positive(1e6),
+              "its metric far from the reference")
+      .number("experts.tracking.sigma", [](C& c) -> double& { return c.experts.tracking.sigma; }, positive(1e6),
+              "the distance over which the metric falls from w_u to w_l")
+      .number("experts.reference_feed_forward", [](C& c) -> double& { return c.experts.reference_feed_forward; },
+              non_negative(1.0), "1: the tracking task carries the reference's acceleration; 0: it does not")
+      .number("experts.curl.gain", [](C& c) -> double& { return c.experts.curl.gain; }, non_negative(1e6),
+              "the curl experts' gain")
+      .number("experts.posture.metric", [](C& c) -> double& { return c.experts.posture_metric; }, non_negative(1e6),
+              "the posture spring's metric on the agent's joints")
+      .number("experts.posture.gain", [](C& c) -> double& { return c.experts.posture_gain; }, non_negative(1e6),
+              "its stiffness, 1/s^2 (critically damped)")
+      .number("experts.damper.metric", [](C& c) -> double& { return c.experts.damper.metric; }, non_negative(1e6),
+              "the joint damper's metric on the arm joints")
+      .number("experts.damper.gain", [](C& c) -> double& { return c.experts.damper.gain; }, non_negative(1e6),
+              "its gain, 1/s")
+      .number("experts.torso_damper_metric", [](C& c) -> double& { return c.experts.torso_damper_metric; },
+              non_negative(1e6), "the damper's metric on the torso lift")
+      .number("experts.collision.epsilon", [](C& c) -> double& { return c.experts.collision.epsilon; }, positive(1e6),
+              "collision avoidance (obstacle, other arm, torso, self)")
+      .number("experts.collision.alpha", [](C& c) -> double& { return c.experts.collision.alpha; }, non_negative(1e6),
+              "its gain")
+      .number("experts.collision_cutoff", [](C& c) -> double& { return c.experts.collision_cutoff; }, positive(10.0),
+              "sphere pairs whose surfaces are farther apart are left out, m");
   return std::make_unique<MemaWorldUnit>(
       blending::WorldInfo{"mema", "two Panda arms on a torso lift tracking antiphase circles past a moving obstacle",
                           "m", 2, {"time", "tracking_error_left", "tracking_error_right", "torso", "collision"}},

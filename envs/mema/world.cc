@@ -41,6 +41,7 @@ Reference MemaWorld::reference(int arm, double t) const {
   Reference ref;
   ref.position = centres_[arm] + r * Eigen::Vector3d(0.0, -side * std::cos(phase), std::sin(phase));
   ref.velocity = r * omega * Eigen::Vector3d(0.0, side * std::sin(phase), std::cos(phase));
+  ref.acceleration = -omega * omega * (ref.position - centres_[arm]);
   return ref;
 }
 
@@ -75,10 +76,6 @@ double arm_clearance(const DualArmKinematics& kinematics, int arm, const SphereO
     const double r = links[s].radius;
     smallest = std::min(smallest, p.z() - r);
     smallest = std::min(smallest, (p - obstacle.centre).norm() - r - obstacle.radius);
-    for (size_t o = 0; o < other.size(); ++o) {
-      if (links[o].link == 0) continue;
-      smallest = std::min(smallest, (p - other[o].position).norm() - r - links[o].radius);
-    }
     if (links[s].link >= 3) {
       for (size_t t = 0; t < model.torso_spheres.size(); ++t) {
         smallest = std::min(smallest, (p - kinematics.torso_spheres()[t].position).norm() - r -
@@ -89,6 +86,20 @@ double arm_clearance(const DualArmKinematics& kinematics, int arm, const SphereO
   for (const auto& [a, b] : model.arm.self_collision_spheres) {
     smallest = std::min(smallest, (spheres[a].position - spheres[b].position).norm() - links[a].radius -
                                       links[b].radius);
+  }
+  // The other arm: link pairs whose bounds are farther apart than the closest contact so far
+  // cannot lower it (the minimum is the same as over all sphere pairs).
+  for (const LinkBound& own : kinematics.link_bounds(arm)) {
+    if (own.link == 0) continue;
+    for (const LinkBound& theirs : kinematics.link_bounds(1 - arm)) {
+      if (theirs.link == 0 || bound_gap(own, theirs) >= smallest) continue;
+      for (int s = own.first; s < own.end; ++s) {
+        for (int o = theirs.first; o < theirs.end; ++o) {
+          smallest = std::min(smallest, (spheres[s].position - other[o].position).norm() - links[s].radius -
+                                            links[o].radius);
+        }
+      }
+    }
   }
   return smallest;
 }

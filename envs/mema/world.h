@@ -36,7 +36,7 @@ struct MemaWorldConfig {
 };
 
 struct Reference {
-  Eigen::Vector3d position, velocity;
+  Eigen::Vector3d position, velocity, acceleration;
 };
 
 class MemaWorld {

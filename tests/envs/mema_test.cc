@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 
 #include "blending/blender_registry.h"
 #include "envs/mema/episode.h"
+#include "experts/distance_tasks.h"
 
 namespace hipbot::envs {
 using namespace hipbot::blending;
@@ -83,6 +85,141 @@ TEST(Mema, ArgminAndThePaperSumDifferWhenTheAgentsShareJoints) {
   RecordProperty("largest_relative_gap", std::to_string(largest_relative_gap));
   std::cout << "paper sum vs argmin: largest relative difference " << largest_relative_gap << '\n';
   EXPECT_GT(largest_relative_gap, 1e-2);
+}
+
+TEST(Mema, PerAgentMassMakesTheActionBlindToEachColumnsScale) {
+  const envs::DualArmModel model{envs::default_panda_model()};
+  envs::DualArmKinematics kinematics(model);
+  const envs::MemaWorld world(model, {}, 2);
+  const MemaExpertBank bank;
+  std::mt19937_64 rng(4);
+  Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(kMemaExperts, 2);
+  for (int i = 0; i < kMemaExperts; ++i) beta(i, 1) = 0.1 + 0.1 * i;
+  Eigen::MatrixXd rescaled = beta;
+  rescaled.col(0) *= 20.0;  // the median factor between the agents' columns of MEMA plans
+  for (int trial = 0; trial < 5; ++trial) {
+    const RandomState s = random_state(model, rng);
+    kinematics.evaluate(s.q, s.qd);
+    const MemaScene scene = scene_of(world);
+    const auto action = [&](const Eigen::MatrixXd& b, AgentMass mass) {
+      return bank.action(b, kinematics, s.q, s.qd, scene, AgentCombination::kArgmin, mass);
+    };
+    // Each agent's RMP divided by its column's mass is the same whatever the column's scale (the
+    // action is then the same up to the pseudo-inverse's rounding, which near-singular metrics
+    // amplify, so the RMPs are compared).
+    for (int arm = 0; arm < 2; ++arm) {
+      experts::ConfigRmp unit_blend = bank.agent_rmp(beta.col(arm), arm, kinematics, s.q, s.qd, scene);
+      experts::ConfigRmp scaled_blend = bank.agent_rmp(rescaled.col(arm), arm, kinematics, s.q, s.qd, scene);
+      apply_agent_mass(AgentMass::kPerAgent, beta.col(arm).sum(), unit_blend);
+      apply_agent_mass(AgentMass::kPerAgent, rescaled.col(arm).sum(), scaled_blend);
+      EXPECT_LT((scaled_blend.M - unit_blend.M).norm(), 1e-12 * unit_blend.M.norm()) << trial;
+      EXPECT_LT((scaled_blend.f - unit_blend.f).norm(), 1e-12 * (1.0 + unit_blend.f.norm())) << trial;
+    }
+    // With the plan's masses the rescaled agent outweighs the other in the argmin.
+    const DualArmVector per_agent = action(beta, AgentMass::kPerAgent);
+    EXPECT_GT((action(rescaled, AgentMass::kPlan) - action(beta, AgentMass::kPlan)).norm(), 1e-2 * per_agent.norm())
+        << trial;
+    // The paper's sum is blind to the scale either way.
+    const DualArmVector paper = bank.action(beta, kinematics, s.q, s.qd, scene, AgentCombination::kPaperSum,
+                                            AgentMass::kPlan);
+    EXPECT_LT((bank.action(rescaled, kinematics, s.q, s.qd, scene, AgentCombination::kPaperSum, AgentMass::kPlan) -
+               paper).norm(),
+              1e-9 * paper.norm());
+  }
+}
+
+// Every sphere pair of the two arms, no culling: what the link bounds must reproduce.
+double brute_force_arm_gap(const envs::DualArmKinematics& kinematics) {
+  const auto& links = kinematics.model().arm.spheres;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (size_t s = 0; s < links.size(); ++s) {
+    for (size_t t = 0; t < links.size(); ++t) {
+      if (links[s].link == 0 || links[t].link == 0) continue;
+      smallest = std::min(smallest, (kinematics.arm_spheres(0)[s].position - kinematics.arm_spheres(1)[t].position).norm() -
+                                        links[s].radius - links[t].radius);
+    }
+  }
+  return smallest;
+}
+
+TEST(Mema, LinkBoundsCullOnlyPairsThatCannotMatter) {
+  const envs::DualArmModel model{envs::default_panda_model()};
+  envs::DualArmKinematics kinematics(model);
+  const envs::MemaWorld world(model, {}, 2);
+  const MemaExpertBank bank;
+  const experts::CollisionAvoidanceParams collision = bank.params().collision;
+  const double unit = bank.params().length_unit, cutoff = bank.params().collision_cutoff;
+  envs::SphereObstacle far_away;
+  far_away.centre = Eigen::Vector3d(10.0, 0.0, 10.0);
+  far_away.radius = 0.01;
+  std::mt19937_64 rng(8);
+  int close_states = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    RandomState s = random_state(model, rng);
+    // Bring the hands together: the first joints turn the arms towards each other.
+    s.q[envs::arm_offset(0)] -= 0.6 + 0.02 * trial;
+    s.q[envs::arm_offset(1)] += 0.6 + 0.02 * trial;
+    kinematics.evaluate(s.q, s.qd);
+    for (const auto& bound : kinematics.link_bounds(0)) {
+      for (int k = bound.first; k < bound.end; ++k) {
+        EXPECT_LE((kinematics.arm_spheres(0)[k].position - bound.centre).norm() + model.arm.spheres[k].radius,
+                  bound.radius * (1.0 + 1e-12));
+      }
+    }
+    const double gap = brute_force_arm_gap(kinematics);
+    if (gap < cutoff) ++close_states;
+    // The clearance's other-arm term: the floor, the far obstacle, the torso and self pairs may
+    // be closer, so it is at most the brute-force gap, and equal whenever the arms are closest.
+    const double clearance = envs::arm_clearance(kinematics, 0, far_away);
+    EXPECT_LE(clearance, gap);
+    // The other-arm expert against every pair within the cutoff, in the same order.
+    experts::ConfigRmp expected(envs::kDualArmDof);
+    const auto& links = model.arm.spheres;
+    for (size_t a = 0; a < links.size(); ++a) {
+      for (size_t b = 0; b < links.size(); ++b) {
+        if (links[a].link == 0 || links[b].link == 0) continue;
+        const double radii = links[a].radius + links[b].radius;
+        const auto& p = kinematics.arm_spheres(0)[a];
+        const auto& o = kinematics.arm_spheres(1)[b];
+        if ((p.position - o.position).norm() - radii > cutoff) continue;
+        const experts::TaskState task = experts::pair_state(p, o, radii, s.qd, unit);
+        experts::add_pullback(task, experts::collision_avoidance(task.x[0], task.xdot[0], collision), 1.0, expected);
+      }
+    }
+    MemaScene scene = scene_of(world);
+    const experts::ConfigRmp culled =
+        bank.expert_rmp(static_cast<int>(MemaExpert::kOtherArm), 0, kinematics, s.q, s.qd, scene);
+    EXPECT_EQ(culled.M, expected.M) << trial;
+    EXPECT_EQ(culled.f, expected.f) << trial;
+  }
+  EXPECT_GT(close_states, 5);  // the comparison saw arms within the cutoff
+}
+
+TEST(Mema, TrackingCarriesTheReferencesAcceleration) {
+  const envs::DualArmModel model{envs::default_panda_model()};
+  envs::DualArmKinematics kinematics(model);
+  const envs::MemaWorld world(model, {}, 5);
+  MemaExpertParams without;
+  without.reference_feed_forward = 0.0;
+  const MemaExpertBank with_it, bank_without(without);
+  std::mt19937_64 rng(6);
+  const RandomState s = random_state(model, rng);
+  kinematics.evaluate(s.q, s.qd);
+  const MemaScene scene = scene_of(world);
+  const int tracking = static_cast<int>(MemaExpert::kTracking);
+  for (int arm = 0; arm < 2; ++arm) {
+    const experts::ConfigRmp a = with_it.expert_rmp(tracking, arm, kinematics, s.q, s.qd, scene);
+    const experts::ConfigRmp b = bank_without.expert_rmp(tracking, arm, kinematics, s.q, s.qd, scene);
+    EXPECT_EQ(a.M, b.M);
+    // The pullback J^T M (ref'' / unit) with the task metric M = w(x) I, recovered from M_q.
+    const double unit = with_it.params().length_unit;
+    const Eigen::Matrix<double, 3, envs::kDualArmDof> J = kinematics.tcp(arm).jacobian / unit;
+    const Eigen::Vector3d ref_acc = scene.references[arm].acceleration / unit;
+    ASSERT_GT(ref_acc.norm(), 0.1);
+    const double w = (a.M.trace()) / (J.transpose() * J).trace();
+    const DualArmVector expected = w * J.transpose() * ref_acc;
+    EXPECT_LT((DualArmVector(a.f - b.f) - expected).norm(), 1e-9 * expected.norm()) << arm;
+  }
 }
 
 TEST(Mema, CostMatrixHasOneColumnPerAgentAndEveryBlenderPlansOnIt) {
