@@ -29,7 +29,8 @@ class PlanarPlant {
                                       world_.obstacles(), world_.config().robot_radius, &report);
     result_.metrics.resolve_clamps += report.clamped_singular_values;
     world_.step(a);
-    if (world_.in_collision()) ++result_.metrics.collisions;
+    // Steps in contact or outside the world: either makes the episode unsafe.
+    if (world_.in_collision() || world_.out_of_world()) ++result_.metrics.collisions;
     record();
   }
   bool finished() const { return world_.reached_goal() || world_.out_of_steps(); }

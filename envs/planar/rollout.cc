@@ -30,6 +30,9 @@ double PlanarRolloutEvaluator::rollout_cost(const PlanningState& state, const so
   for (int t = 1; t <= params_.horizon; ++t) {
     if (clock != nullptr && clock->expired()) return std::numeric_limits<double>::infinity();
     const Vec2 a = policy(q, qdot, predicted);
+    // The planner's model is the plain double integrator: the world's limits (world.h) bind only
+    // in launches, but a single expert's rollout often asks for more (a collision RMP alone), and
+    // limiting it there would change every plan.
     qdot += a * dt;
     q += qdot * dt;
     for (size_t k = 0; k < predicted.size(); ++k) {

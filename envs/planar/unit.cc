@@ -31,6 +31,10 @@ void add_planar_keys(Schema<C>& s, PlanarUnitConfig& (*p)(C&)) {
                     "the episode's step limit")
       .number("world.goal_tolerance", [p](C& c) -> double& { return p(c).world.goal_tolerance; }, non_negative(1e5),
               "reached when the distance to the goal is at most this, px")
+      .number("world.max_acceleration", [p](C& c) -> double& { return p(c).world.max_acceleration; }, positive(1e12),
+              "the robot's acceleration limit, px/s^2 (above every Table 1 and 2 episode; launches bind)")
+      .number("world.max_speed", [p](C& c) -> double& { return p(c).world.max_speed; }, positive(1e12),
+              "the robot's speed limit, px/s (likewise)")
       .number("experts.length_unit", [p](C& c) -> double& { return p(c).experts.length_unit; }, positive(1e4),
               "px per internal unit of the experts")
       .number("experts.goal.w_u", [p](C& c) -> double& { return p(c).experts.goal.w_u; }, positive(1e6),

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace hipbot::envs {
 
@@ -51,9 +53,28 @@ PlanarWorld::PlanarWorld(PlanarWorldConfig config, Vec2 start, Vec2 goal,
   state_.q = start;
 }
 
+void integrate_point_robot(const PlanarWorldConfig& config, Vec2 a, Vec2& q, Vec2& qdot) {
+  const double magnitude = a.norm();
+  if (magnitude > config.max_acceleration) a *= config.max_acceleration / magnitude;
+  qdot += a * config.dt;
+  const double speed = qdot.norm();
+  if (speed > config.max_speed) qdot *= config.max_speed / speed;
+  q += qdot * config.dt;
+}
+
+bool PlanarWorld::out_of_world() const {
+  const Vec2& q = state_.q;
+  const double r = config_.robot_radius;
+  return !(q.x() >= r && q.x() <= config_.width - r && q.y() >= r && q.y() <= config_.height - r);
+}
+
 void PlanarWorld::step(const Vec2& acceleration) {
-  state_.qdot += acceleration * config_.dt;
-  state_.q += state_.qdot * config_.dt;
+  integrate_point_robot(config_, acceleration, state_.q, state_.qdot);
+  if (!state_.q.allFinite() || !state_.qdot.allFinite()) {
+    throw std::runtime_error("planar world: the robot's state is not finite at step " +
+                             std::to_string(state_.step + 1) + " (acceleration " + std::to_string(acceleration.x()) +
+                             ", " + std::to_string(acceleration.y()) + " px/s^2)");
+  }
   if (config_.obstacle_accel_noise > 0.0) {
     std::normal_distribution<double> kick(0.0, config_.obstacle_accel_noise * std::sqrt(config_.dt));
     for (PlanarObstacle& o : obstacles_) o.velocity += Vec2(kick(noise_), kick(noise_));

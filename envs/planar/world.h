@@ -2,7 +2,10 @@
 // The planar worlds of the HiPBOT paper (section 4.1): a point robot of radius r among circular
 // or box obstacles, in pixels (the paper's unit: start to goal is a few hundred px).
 //
-// Robot: double integrator, qdot += a dt, q += qdot dt (semi-implicit Euler).
+// Robot: double integrator, qdot += a dt, q += qdot dt (semi-implicit Euler), its acceleration
+// and speed limited (integrate_point_robot; the rollouts' model of the robot is the plain double
+// integrator). Leaving the world (less the robot's radius) is unsafe like a collision; a
+// non-finite state ends the episode as an error.
 // Obstacles: true motion by Euler integration of their velocity, plus (optionally) a Brownian
 // acceleration: velocity += N(0, accel_noise^2 dt) per axis and step. The prediction model that
 // rollouts use is constant velocity from the current state.
@@ -50,7 +53,18 @@ struct PlanarWorldConfig {
   int max_steps = 500;
   double goal_tolerance = 25.0;    // px: reached when |q - goal| <= this
   double obstacle_accel_noise = 0.0;  // px/s^2, std of the Brownian acceleration of obstacles
+  // The robot's limits. Without them an obstacle closing in fast drives the collision RMP's
+  // 1/x^4 metric into accelerations of 1e5-1e6 px/s^2 and launches the robot out of the world
+  // (final D2G up to 1.4e5 px). They are the round figures above every peak of the 20-seed
+  // slices of Tables 1 and 2 (15 900 px/s^2, 1 903 px/s), so those episodes do not change, and
+  // below every launch seen in the stress sweeps (from 1.3e5 px/s^2 and 6 600 px/s).
+  double max_acceleration = 25000.0;  // px/s^2, on |a|
+  double max_speed = 2500.0;          // px/s, on |qdot|
 };
+
+// One step of the robot's limited double integrator: a is scaled down to max_acceleration, the
+// new velocity to max_speed (within the limits this is the plain semi-implicit Euler step).
+void integrate_point_robot(const PlanarWorldConfig& config, Vec2 a, Vec2& q, Vec2& qdot);
 
 struct PlanarState {
   Vec2 q = Vec2::Zero();
@@ -76,6 +90,8 @@ class PlanarWorld {
   // Smallest signed distance from the robot's surface to any obstacle (px); +inf without any.
   double clearance() const { return clearance_at(state_.q, obstacles_); }
   bool in_collision() const { return clearance() < 0.0; }
+  // The robot's disc is not wholly inside the width x height world.
+  bool out_of_world() const;
   bool reached_goal() const { return (state_.q - goal_).norm() <= config_.goal_tolerance; }
   bool out_of_steps() const { return state_.step >= config_.max_steps; }
 

@@ -33,6 +33,8 @@ box:                                # world: planar point robot past one box obs
     dt: 0.05                        # control and simulation step, s; (0, 1]
     max_steps: 500                  # the episode's step limit; [1, 10000000]
     goal_tolerance: 25.0            # reached when the distance to the goal is at most this, px; [0, 100000]
+    max_acceleration: 25000.0       # the robot's acceleration limit, px/s^2 (above every Table 1 and 2 episode; launches bind); (0, 1e+12]
+    max_speed: 2500.0               # the robot's speed limit, px/s (likewise); (0, 1e+12]
   experts:
     length_unit: 25.0               # px per internal unit of the experts; (0, 10000]
     goal:
@@ -85,6 +87,8 @@ maze:                               # world: planar point robot through random c
     dt: 0.05                        # control and simulation step, s; (0, 1]
     max_steps: 500                  # the episode's step limit; [1, 10000000]
     goal_tolerance: 25.0            # reached when the distance to the goal is at most this, px; [0, 100000]
+    max_acceleration: 25000.0       # the robot's acceleration limit, px/s^2 (above every Table 1 and 2 episode; launches bind); (0, 1e+12]
+    max_speed: 2500.0               # the robot's speed limit, px/s (likewise); (0, 1e+12]
   experts:
     length_unit: 25.0               # px per internal unit of the experts; (0, 10000]
     goal:
@@ -125,12 +129,35 @@ mema:                               # world: two Panda arms on a torso lift trac
   seed_jitter: 0.03                 # m, seed-drawn offsets of the circles' and the obstacle's centres; [0, 1]
   tracking_tolerance: 0.05          # success: no collision and both mean tracking errors within this, m; (0, 10]
   combination: argmin               # argmin: (sum_j M_j)^+ sum_j f_j; paper_sum: sum_j M_j^+ f_j; argmin | paper_sum
+  agent_mass: plan                  # plan: an agent weighs its plan column's mass in the argmin; per_agent: each column divided by its sum; plan | per_agent
   cost:
     tracking_weight: 100.0          # w_t per m; [0, 1e+06]
     collision_weight: 100.0         # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step; (0, 1]
     threads: 1                      # rollout threads; [1, 256]
+  experts:
+    length_unit: 0.1                # m per internal unit of the task spaces (the RMP parameters below are in it); (0, 10]
+    tracking:
+      gain: 10.0                    # the tracking attractor's gain; [0, 1e+06]
+      eta: 2.0                      # its damping on the velocity relative to the reference; [0, 1e+06]
+      w_u: 10.0                     # its metric near the reference; (0, 1e+06]
+      w_l: 1.0                      # its metric far from the reference; (0, 1e+06]
+      sigma: 1.0                    # the distance over which the metric falls from w_u to w_l; (0, 1e+06]
+    reference_feed_forward: 1.0     # 1: the tracking task carries the reference's acceleration; 0: it does not; [0, 1]
+    curl:
+      gain: 20.0                    # the curl experts' gain; [0, 1e+06]
+    posture:
+      metric: 0.2                   # the posture spring's metric on the agent's joints; [0, 1e+06]
+      gain: 4.0                     # its stiffness, 1/s^2 (critically damped); [0, 1e+06]
+    damper:
+      metric: 0.1                   # the joint damper's metric on the arm joints; [0, 1e+06]
+      gain: 1.0                     # its gain, 1/s; [0, 1e+06]
+    torso_damper_metric: 2.0        # the damper's metric on the torso lift; [0, 1e+06]
+    collision:
+      epsilon: 0.2                  # collision avoidance (obstacle, other arm, torso, self); (0, 1e+06]
+      alpha: 1e-05                  # its gain; [0, 1e+06]
+    collision_cutoff: 0.3           # sphere pairs whose surfaces are farther apart are left out, m; (0, 10]
 
 panda:                              # world: 7-DoF Panda, box to box among sphere obstacles (static or moving) (lengths in m)
   dynamic: false                    # the obstacles move as dynamic_motion says

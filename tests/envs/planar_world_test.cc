@@ -1,7 +1,10 @@
-// Planar worlds: signed distances against finite differences, dynamics, generators.
+// Planar worlds: signed distances against finite differences, dynamics and its limits, generators.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "envs/planar/world.h"
 
@@ -54,6 +57,41 @@ TEST(PlanarWorld, DoubleIntegratorAndObstacleMotion) {
   EXPECT_NEAR(world.obstacles()[0].centre.x(), 300.5, 1e-12);
   EXPECT_EQ(world.state().step, 1);
   EXPECT_NEAR(o.predicted(2.0).centre.x(), 320.0, 1e-12);
+}
+
+TEST(PlanarWorld, AccelerationAndSpeedLimitsBindOnlyBeyondThem) {
+  PlanarWorldConfig config;
+  config.max_acceleration = 100.0;
+  config.max_speed = 8.0;
+  // Within the limits: the plain semi-implicit step, to the last bit.
+  PlanarWorld within(config, Vec2(250, 250), Vec2(300, 250), {}, 1);
+  within.step(Vec2(60, 80));  // |a| = 100
+  EXPECT_EQ(within.state().qdot, Vec2(60, 80) * config.dt);
+  EXPECT_EQ(within.state().q, Vec2(250, 250) + Vec2(60, 80) * config.dt * config.dt);
+  // Beyond: the acceleration keeps its direction and is scaled to the limit; then the speed.
+  PlanarWorld beyond(config, Vec2(250, 250), Vec2(300, 250), {}, 1);
+  beyond.step(Vec2(3e6, -4e6));
+  EXPECT_NEAR(beyond.state().qdot.norm(), 100.0 * config.dt, 1e-12);
+  EXPECT_NEAR(beyond.state().qdot.x() / beyond.state().qdot.y(), -0.75, 1e-12);
+  for (int k = 0; k < 5; ++k) beyond.step(Vec2(3e6, -4e6));
+  EXPECT_NEAR(beyond.state().qdot.norm(), 8.0, 1e-12);
+}
+
+TEST(PlanarWorld, LeavingTheWorldIsUnsafeAndANonFiniteStateAnError) {
+  PlanarWorldConfig config;  // 500 x 500 px, robot radius 10
+  PlanarWorld world(config, Vec2(11, 250), Vec2(300, 250), {}, 1);
+  EXPECT_FALSE(world.out_of_world());
+  world.step(Vec2(-1000, 0));  // to x = 11 - 2.5 px: its disc crosses x = 0
+  EXPECT_TRUE(world.out_of_world());
+  EXPECT_TRUE(PlanarWorld(config, Vec2(250, 495), Vec2(300, 250), {}, 1).out_of_world());
+
+  PlanarWorld broken(config, Vec2(250, 250), Vec2(300, 250), {}, 1);
+  try {
+    broken.step(Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0));
+    ADD_FAILURE() << "a NaN acceleration was integrated";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("not finite at step 1"), std::string::npos) << error.what();
+  }
 }
 
 TEST(PlanarWorld, BoxWorldBlocksTheStraightLine) {
