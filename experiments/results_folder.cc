@@ -1,5 +1,6 @@
 #include "experiments/results_folder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,6 +90,28 @@ std::string format_mean_std(const std::vector<double>& x, const char* format) {
 
 double percent(int part, int whole) { return whole > 0 ? 100.0 * part / whole : std::nan(""); }
 
+// The 95 % Wilson score interval of a rate of `part` in `whole`, in percent: unlike the normal
+// approximation it stays inside [0, 100] and is not empty at 0 or 100 %.
+struct Interval {
+  double low = std::nan(""), high = std::nan("");
+};
+Interval wilson_percent(int part, int whole) {
+  if (whole <= 0) return {};
+  constexpr double z = 1.959963984540054;
+  const double n = whole, p = static_cast<double>(part) / whole;
+  const double centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / (1.0 + z * z / n);
+  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
+}
+
+std::string rate_text(int part, int whole) {
+  if (whole <= 0) return "-";
+  const Interval ci = wilson_percent(part, whole);
+  char text[48];
+  std::snprintf(text, sizeof text, "%.0f [%.0f, %.0f]", percent(part, whole), ci.low, ci.high);
+  return text;
+}
+
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(); }
 
 bool complete(const FolderContents& f) { return f.expected > 0 && f.held == f.expected && f.errors == 0; }
@@ -107,18 +130,16 @@ std::string report_markdown(const std::vector<json>& rows) {
       << "|---|---|---|---|---|---|---|---|\n";
   for (const ReportGroup& g : report_groups(rows)) {
     const int ok = g.episodes - g.failed;
-    char suc[16] = "-", safe[16] = "-", hz[32] = "-";
-    if (ok > 0) {
-      std::snprintf(suc, sizeof suc, "%.0f", percent(g.success, ok));
-      std::snprintf(safe, sizeof safe, "%.0f", percent(g.safe, ok));
-    }
+    const std::string suc = rate_text(g.success, ok), safe = rate_text(g.safe, ok);
+    char hz[32] = "-";
     if (!g.hz.empty()) std::snprintf(hz, sizeof hz, "%.0f", mean_std(g.hz).mean);
     const std::string d2g_format = std::string(g.unit == "m" ? "%.3f +- %.3f " : "%.1f +- %.1f ") + g.unit;
     out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
         << format_mean_std(g.d2g, d2g_format.c_str()) << " | " << format_mean_std(g.steps, "%.1f +- %.1f")
         << " | " << hz << " | " << g.failed << " |\n";
   }
-  out << "\nSUC and SAFE over the episodes that ran; D2G and TS: mean +- sample standard deviation; "
+  out << "\nSUC and SAFE over the episodes that ran, with their 95 % Wilson intervals in brackets; D2G and TS: "
+         "mean +- sample standard deviation; "
          "planning: mean rate over episodes that planned.\n";
   return out.str();
 }
@@ -300,6 +321,10 @@ json report_json(const FolderContents& f) {
                       {"failed", g.failed},
                       {"suc_percent", number_or_null(percent(g.success, ok))},
                       {"safe_percent", number_or_null(percent(g.safe, ok))},
+                      {"suc_wilson95", {number_or_null(wilson_percent(g.success, ok).low),
+                                        number_or_null(wilson_percent(g.success, ok).high)}},
+                      {"safe_wilson95", {number_or_null(wilson_percent(g.safe, ok).low),
+                                         number_or_null(wilson_percent(g.safe, ok).high)}},
                       {"d2g_mean", number_or_null(d2g.mean)},
                       {"d2g_std", number_or_null(d2g.sd)},
                       {"length_unit", g.unit},

@@ -10,7 +10,7 @@
 //   5 torso and self    j's spheres (links from 3) against the torso, and j's own
 //                       self-collision pairs
 //   6 damper            j's arm joints and (heavier) the torso joint
-//   7 posture           a weak spring of the same joints towards the ready pose: the arms and the
+//   7 posture           a spring of the same joints towards the ready pose: the arms and the
 //                       torso are redundant for tracking a point, and without it the null-space
 //                       motion drifts into postures from which tracking is lost
 //   8-11 curls          on j's TCP, in the normal space of the direction to its reference (as
@@ -45,7 +45,9 @@ MemaScene scene_of(const MemaWorld& world);
 struct MemaExpertParams {
   double length_unit = 0.1;       // m per internal unit
   double joint_limit_unit = 0.1;  // rad per internal unit
-  experts::GoalAttractorParams tracking{10.0, 1.0, 1.0, 1.0, 10.0, 2.0};
+  // Tuned on seeds 0-29 (papers/hipbot/README.md, MEMA): RMPflow's default metric (w_u 10) and
+  // gain (10) let the collision and joint-limit metrics pull the hands off the circles.
+  experts::GoalAttractorParams tracking{100.0, 1.0, 1.0, 1.0, 20.0, 3.0};
   // 1: the tracking expert's task carries the reference's acceleration (the exact pullback of
   // x = tcp - ref(t)); 0: it sees the reference as moving at constant velocity.
   double reference_feed_forward = 1.0;
@@ -58,7 +60,7 @@ struct MemaExpertParams {
   // and a torso as free as a wrist lets one agent swing the other away from its reference.
   double torso_damper_metric = 2.0;
   experts::CurlParams curl{20.0, 2.0, 1.0};
-  double posture_metric = 0.2;
+  double posture_metric = 5.0;  // tuned with the tracking: at 0.2 the arms drift into joint limits
   double posture_gain = 4.0;      // 1/s^2, with critical damping
   double collision_cutoff = 0.3;  // m; farther pairs are left out
 };

@@ -24,7 +24,8 @@ struct MemaCostParams {
   double collision_weight = 100.0;   // w_c
   double collision_length = 0.02;    // l, m
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
-  blending::AgentMass agent_mass = blending::AgentMass::kPlan;
+  // per_agent: measured on seeds 0-29, see papers/hipbot/README.md (MEMA, the agents' masses).
+  blending::AgentMass agent_mass = blending::AgentMass::kPerAgent;
   int threads = 1;  // rollouts of different (expert, agent) pairs run on this many threads
 };
 

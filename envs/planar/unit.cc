@@ -152,7 +152,7 @@ class MazeWorldUnit final : public blending::WorldUnit<MazeUnitConfig> {
   }
   std::vector<std::string> unused_keys_of(const MazeUnitConfig& c) const override {
     if (c.planar.dynamic) return {};
-    return {"obstacle_speed", "obstacle_accel"};
+    return {"obstacle_speed", "obstacle_accel", "across_path_fraction"};
   }
 };
 
@@ -184,9 +184,11 @@ std::unique_ptr<blending::World> make_maze_world_unit() {
   Schema<C> s;
   s.flag("dynamic", [](C& c) -> bool& { return c.planar.dynamic; }, "the obstacles move")
       .number("obstacle_speed", [](C& c) -> double& { return c.planar.obstacle_speed; }, non_negative(1e4),
-              "px/s when dynamic, each obstacle a random direction")
+              "px/s when dynamic")
       .number("obstacle_accel", [](C& c) -> double& { return c.obstacle_accel; }, non_negative(1e5),
               "px/s^2 Brownian acceleration of the obstacles when dynamic")
+      .number("across_path_fraction", [](C& c) -> double& { return c.maze.across_path_fraction; }, non_negative(1.0),
+              "dynamic: this fraction of the obstacles heads across the start-goal line, towards it; the rest at random")
       .integer<int>("obstacles", [](C& c) -> int& { return c.maze.obstacles; }, 0, 1000,
                     "circle obstacles (calibrated: static RMPflow succeeds in 76 %, paper 73 %)")
       .number("min_radius", [](C& c) -> double& { return c.maze.min_radius; }, positive(1e4), "px")

@@ -148,7 +148,14 @@ PlanarWorld make_maze_world(const MazeWorldConfig& config, std::uint64_t seed) {
                normal * (along(rng) * config.start_goal_distance);
     const double keep = config.clear_radius + o.radius + config.world.robot_radius;
     if ((o.centre - start).norm() < keep || (o.centre - goal).norm() < keep) continue;
-    if (config.obstacle_speed > 0.0) o.velocity = config.obstacle_speed * random_direction(rng);
+    if (config.obstacle_speed > 0.0) {
+      // No draw when no obstacle crosses: the random-heading mazes keep their seeds' layouts.
+      const bool across = config.across_path_fraction > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng) <
+                                                                 config.across_path_fraction;
+      const double side = (o.centre - centre).dot(normal);
+      o.velocity = across ? config.obstacle_speed * (side > 0.0 ? -normal : normal)
+                          : config.obstacle_speed * random_direction(rng);
+    }
     obstacles.push_back(o);
   }
   return PlanarWorld(config.world, start, goal, std::move(obstacles), rng());

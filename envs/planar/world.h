@@ -132,7 +132,13 @@ struct MazeWorldConfig {
   double max_radius = 20.0;           // px
   double start_goal_distance = 300.0; // px
   double clear_radius = 40.0;         // px kept free around start and goal
-  double obstacle_speed = 0.0;        // px/s, each obstacle a random direction
+  double obstacle_speed = 0.0;        // px/s
+  // Moving obstacles: this fraction heads across the start-goal line, towards it (so each crosses
+  // the robot's path once), the others in a random direction. 0.7: the dynamic maze's calibration
+  // (experiments/configs/maze_dynamic_calibration.yaml): with the static maze's 10 obstacles at
+  // the paper's 10 px/s, RMPflow succeeds in 80 % of seeds 0-99 with SAFE 95 % (paper 77 % and
+  // 89 %); random headings gave 95 % and 100 %, too easy to tell the methods apart.
+  double across_path_fraction = 0.7;
 };
 PlanarWorld make_maze_world(const MazeWorldConfig& config, std::uint64_t seed);
 

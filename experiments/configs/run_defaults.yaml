@@ -73,8 +73,9 @@ corridor:                           # world: a point on a line, an attractor and
 
 maze:                               # world: planar point robot through random circle obstacles (static or moving) (lengths in px)
   dynamic: false                    # the obstacles move
-  obstacle_speed: 10.0              # px/s when dynamic, each obstacle a random direction; [0, 10000]
+  obstacle_speed: 10.0              # px/s when dynamic; [0, 10000]
   obstacle_accel: 0.0               # px/s^2 Brownian acceleration of the obstacles when dynamic; [0, 100000]
+  across_path_fraction: 0.7         # dynamic: this fraction of the obstacles heads across the start-goal line, towards it; the rest at random; [0, 1]
   obstacles: 10                     # circle obstacles (calibrated: static RMPflow succeeds in 76 %, paper 73 %); [0, 1000]
   min_radius: 10.0                  # px; (0, 10000]
   max_radius: 20.0                  # px; (0, 10000]
@@ -129,7 +130,7 @@ mema:                               # world: two Panda arms on a torso lift trac
   seed_jitter: 0.03                 # m, seed-drawn offsets of the circles' and the obstacle's centres; [0, 1]
   tracking_tolerance: 0.05          # success: no collision and both mean tracking errors within this, m; (0, 10]
   combination: argmin               # argmin: (sum_j M_j)^+ sum_j f_j; paper_sum: sum_j M_j^+ f_j; argmin | paper_sum
-  agent_mass: plan                  # plan: an agent weighs its plan column's mass in the argmin; per_agent: each column divided by its sum; plan | per_agent
+  agent_mass: per_agent             # plan: an agent weighs its plan column's mass in the argmin; per_agent: each column divided by its sum; plan | per_agent
   cost:
     tracking_weight: 100.0          # w_t per m; [0, 1e+06]
     collision_weight: 100.0         # w_c; [0, 1e+06]
@@ -139,16 +140,16 @@ mema:                               # world: two Panda arms on a torso lift trac
   experts:
     length_unit: 0.1                # m per internal unit of the task spaces (the RMP parameters below are in it); (0, 10]
     tracking:
-      gain: 10.0                    # the tracking attractor's gain; [0, 1e+06]
-      eta: 2.0                      # its damping on the velocity relative to the reference; [0, 1e+06]
-      w_u: 10.0                     # its metric near the reference; (0, 1e+06]
+      gain: 20.0                    # the tracking attractor's gain; [0, 1e+06]
+      eta: 3.0                      # its damping on the velocity relative to the reference; [0, 1e+06]
+      w_u: 100.0                    # its metric near the reference; (0, 1e+06]
       w_l: 1.0                      # its metric far from the reference; (0, 1e+06]
       sigma: 1.0                    # the distance over which the metric falls from w_u to w_l; (0, 1e+06]
     reference_feed_forward: 1.0     # 1: the tracking task carries the reference's acceleration; 0: it does not; [0, 1]
     curl:
       gain: 20.0                    # the curl experts' gain; [0, 1e+06]
     posture:
-      metric: 0.2                   # the posture spring's metric on the agent's joints; [0, 1e+06]
+      metric: 5.0                   # the posture spring's metric on the agent's joints; [0, 1e+06]
       gain: 4.0                     # its stiffness, 1/s^2 (critically damped); [0, 1e+06]
     damper:
       metric: 0.1                   # the joint damper's metric on the arm joints; [0, 1e+06]

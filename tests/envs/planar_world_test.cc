@@ -94,6 +94,33 @@ TEST(PlanarWorld, LeavingTheWorldIsUnsafeAndANonFiniteStateAnError) {
   }
 }
 
+TEST(PlanarWorld, ObstaclesAcrossThePathHeadTowardsIt) {
+  MazeWorldConfig config;
+  config.obstacle_speed = 10.0;
+  config.across_path_fraction = 1.0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const PlanarWorld world = make_maze_world(config, seed);
+    const Vec2 axis = (world.goal() - world.start()).normalized();
+    const Vec2 middle = 0.5 * (world.start() + world.goal());
+    ASSERT_EQ(world.obstacles().size(), 10u);
+    for (const PlanarObstacle& o : world.obstacles()) {
+      EXPECT_NEAR(o.velocity.norm(), 10.0, 1e-12);
+      EXPECT_NEAR(o.velocity.dot(axis), 0.0, 1e-9);  // across the start-goal line
+      EXPECT_LT(o.velocity.dot(o.centre - middle), 0.0) << "seed " << seed << ": heads away from the line";
+    }
+  }
+  // At 0.7 some obstacles head elsewhere.
+  config.across_path_fraction = 0.7;
+  int elsewhere = 0;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const PlanarWorld world = make_maze_world(config, seed);
+    const Vec2 axis = (world.goal() - world.start()).normalized();
+    for (const PlanarObstacle& o : world.obstacles()) elsewhere += std::abs(o.velocity.dot(axis)) > 1e-6;
+  }
+  EXPECT_GT(elsewhere, 10);
+  EXPECT_LT(elsewhere, 60);
+}
+
 TEST(PlanarWorld, BoxWorldBlocksTheStraightLine) {
   int left = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {

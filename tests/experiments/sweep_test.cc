@@ -189,8 +189,9 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
                          row(3, false, false, 30.0, 300, 2000.0)};
   rows.push_back(json{{"key", "4"}, {"params", {{"method", "hipbot"}, {"seed", 4}}}, {"status", "error"}, {"message", "boom"}});
   const std::string table = report_markdown(rows);
-  // 3 episodes ran, 1 failed: SUC 1/3, SAFE 2/3; D2G 20 +- 10 (sample std), TS 300 +- 200, 2000 Hz.
-  EXPECT_NE(table.find("| method=hipbot | 4 | 33 | 67 | 20.0 +- 10.0 px | 300.0 +- 200.0 | 2000 | 1 |"),
+  // 3 episodes ran, 1 failed: SUC 1/3, SAFE 2/3 (95 % Wilson intervals [6.1, 79.2] and
+  // [20.8, 93.9] %); D2G 20 +- 10 (sample std), TS 300 +- 200, 2000 Hz.
+  EXPECT_NE(table.find("| method=hipbot | 4 | 33 [6, 79] | 67 [21, 94] | 20.0 +- 10.0 px | 300.0 +- 200.0 | 2000 | 1 |"),
             std::string::npos)
       << table;
 }
