@@ -180,8 +180,8 @@ void print_agreement(const AgreementReport& report, std::ostream& out) {
   }
   out << "\nref: per problem, the converged exact (not approximate) solver with the smallest "
          "optimality residual.\ndP: |P - P_ref| / sum(P_ref). dbeta: the same with every column "
-         "scaled to sum 1 (the blended action\ndoes not change when an agent's temperatures are "
-         "scaled, so dbeta is what the controller sees).\n";
+         "scaled to sum 1 (what the controller sees\nwhen the action is blind to each agent's scale: one "
+         "agent, the paper's sum, or agent_mass per_agent;\nwith agent_mass plan, dP).\n";
 }
 
 }  // namespace hipbot::experiments

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "experts/distance_tasks.h"
 #include "experts/joint_experts.h"
@@ -147,8 +148,18 @@ ConfigRmp MemaExpertBank::agent_rmp(const Eigen::Ref<const Eigen::VectorXd>& bet
 DualArmVector MemaExpertBank::action(const Eigen::MatrixXd& beta, const DualArmKinematics& kinematics,
                                      const DualArmVector& q, const DualArmVector& qd, const MemaScene& scene,
                                      blending::AgentCombination combination, blending::AgentMass mass) const {
-  std::array<ConfigRmp, kArms> agents{agent_rmp(beta.col(0), 0, kinematics, q, qd, scene),
-                                      agent_rmp(beta.col(1), 1, kinematics, q, qd, scene)};
+  // The arm-to-arm expert is the same RMP for both agents (each pair's distance, its Jacobian
+  // n^T (J_a - J_b) and curvature are symmetric in the two spheres), so it is evaluated once.
+  constexpr int kOtherArm = static_cast<int>(MemaExpert::kOtherArm);
+  std::optional<ConfigRmp> between_arms;
+  std::array<ConfigRmp, kArms> agents;
+  for (int arm = 0; arm < kArms; ++arm) {
+    agents[arm] = experts::blend_experts(beta.col(arm), kMemaExperts, kDof, [&](int i) {
+      if (i != kOtherArm) return expert_rmp(i, arm, kinematics, q, qd, scene);
+      if (!between_arms) between_arms = expert_rmp(i, 0, kinematics, q, qd, scene);
+      return *between_arms;
+    });
+  }
   for (int arm = 0; arm < kArms; ++arm) blending::apply_agent_mass(mass, beta.col(arm).sum(), agents[arm]);
   return blending::combine_agents(agents.data(), kArms, combination);
 }

@@ -51,7 +51,10 @@ struct MemaExpertParams {
   // 1: the tracking expert's task carries the reference's acceleration (the exact pullback of
   // x = tcp - ref(t)); 0: it sees the reference as moving at constant velocity.
   double reference_feed_forward = 1.0;
-  experts::CollisionAvoidanceParams collision;
+  // RMPflow's alpha of 1e-5 makes the collision RMPs almost all metric and no push: hands that
+  // come close stick together (the metric ~1/x^4 freezes their relative motion) and the arms
+  // tangle. 1e-2 pushes them apart (RMPflow on seeds 0-29: SUC 7 -> 53 %, papers/hipbot/README.md).
+  experts::CollisionAvoidanceParams collision{0.2, 1e-2, 0.0};
   experts::CollisionAvoidanceParams joint_limit;
   double velocity_limit_metric = 0.5;
   double velocity_limit_gain = 10.0;

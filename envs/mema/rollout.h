@@ -20,8 +20,11 @@ namespace hipbot::envs {
 struct MemaCostParams {
   int horizon = 10;
   double rollout_dt = 0.05;          // s per rollout step
-  double tracking_weight = 100.0;    // w_t per m
-  double collision_weight = 100.0;   // w_c
+  // Both 10 (the Panda's 100): with reg 3 the plan is exp(-C / 3)-sharp, and at 100 it put the
+  // agents' mass on single experts and lost the references (seeds 0-29: SUC 17 % at 100, 67 % at
+  // 10, 57 % at 3; papers/hipbot/README.md).
+  double tracking_weight = 10.0;     // w_t per m
+  double collision_weight = 10.0;    // w_c
   double collision_length = 0.02;    // l, m
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
   // per_agent: measured on seeds 0-29, see papers/hipbot/README.md (MEMA, the agents' masses).

@@ -132,8 +132,8 @@ mema:                               # world: two Panda arms on a torso lift trac
   combination: argmin               # argmin: (sum_j M_j)^+ sum_j f_j; paper_sum: sum_j M_j^+ f_j; argmin | paper_sum
   agent_mass: per_agent             # plan: an agent weighs its plan column's mass in the argmin; per_agent: each column divided by its sum; plan | per_agent
   cost:
-    tracking_weight: 100.0          # w_t per m; [0, 1e+06]
-    collision_weight: 100.0         # w_c; [0, 1e+06]
+    tracking_weight: 10.0           # w_t per m; [0, 1e+06]
+    collision_weight: 10.0          # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step; (0, 1]
     threads: 1                      # rollout threads; [1, 256]
@@ -157,7 +157,7 @@ mema:                               # world: two Panda arms on a torso lift trac
     torso_damper_metric: 2.0        # the damper's metric on the torso lift; [0, 1e+06]
     collision:
       epsilon: 0.2                  # collision avoidance (obstacle, other arm, torso, self); (0, 1e+06]
-      alpha: 1e-05                  # its gain; [0, 1e+06]
+      alpha: 0.01                   # its gain; [0, 1e+06]
     collision_cutoff: 0.3           # sphere pairs whose surfaces are farther apart are left out, m; (0, 10]
 
 panda:                              # world: 7-DoF Panda, box to box among sphere obstacles (static or moving) (lengths in m)

@@ -191,6 +191,12 @@ TEST(Mema, LinkBoundsCullOnlyPairsThatCannotMatter) {
         bank.expert_rmp(static_cast<int>(MemaExpert::kOtherArm), 0, kinematics, s.q, s.qd, scene);
     EXPECT_EQ(culled.M, expected.M) << trial;
     EXPECT_EQ(culled.f, expected.f) << trial;
+    // The other agent's arm-to-arm RMP is the same pairs seen from the other side: the action
+    // evaluates it once for both.
+    const experts::ConfigRmp mirrored =
+        bank.expert_rmp(static_cast<int>(MemaExpert::kOtherArm), 1, kinematics, s.q, s.qd, scene);
+    EXPECT_LE((mirrored.M - culled.M).norm(), 1e-12 * (1.0 + culled.M.norm())) << trial;
+    EXPECT_LE((mirrored.f - culled.f).norm(), 1e-12 * (1.0 + culled.f.norm())) << trial;
   }
   EXPECT_GT(close_states, 5);  // the comparison saw arms within the cutoff
 }
