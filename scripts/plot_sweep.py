@@ -5,8 +5,8 @@ matplotlib (run with /usr/bin/python3):
   plot_sweep.py stress  DIR [--out F.png]   success, safety and collision-free success against the
                                             grid's obstacle levels, one line per method set-up
                                             (stress_methods, stress_hipbot)
-  plot_sweep.py horizon DIR [--out F.png]   success and safety against the rollout horizon, per world
-                                            (horizon_ablation)
+  plot_sweep.py horizon DIR [--out F.png]   success and safety against the rollout horizon, one
+                                            line per world and planning method (horizon_ablation)
   plot_sweep.py rates   DIR [--out F.png]   mean planning rate per method set-up (log scale)
   plot_sweep.py reach   DIR [--out F.png]   measured box success against box height beside the
                                             reach model of papers/feasibility_2d.md point 3
@@ -105,16 +105,26 @@ def share(rows, metric):
     return 100 * p, 100 * (p - (centre - half)), 100 * ((centre + half) - p), n
 
 
+MARKERS = "osD^vP*X"
+LINES = ["-", "--", ":", "-."]
+
+
 def plot_lines(ax, groups, metric, title, colour_of=None):
+    """One line per group; each series gets its own marker and dash and a small sideways offset
+    (1 % of the x range per series), so that identical series stay visible side by side."""
     colour_of = colour_of or {}
-    for label, by_x in sorted(groups.items()):
+    all_x = [x for by_x in groups.values() for x in by_x if isinstance(x, (int, float))]
+    span = (max(all_x) - min(all_x)) if len(all_x) > 1 else 1.0
+    for k, (label, by_x) in enumerate(sorted(groups.items())):
         xs = sorted(by_x)
         values = [share(by_x[x], metric) for x in xs]
         counts = sorted({v[3] for v in values})
-        ax.errorbar(xs, [v[0] for v in values],
+        offset = (k - (len(groups) - 1) / 2) * 0.01 * (span or 1.0)
+        shifted = [x + offset if isinstance(x, (int, float)) else x for x in xs]
+        ax.errorbar(shifted, [v[0] for v in values],
                     yerr=[[v[1] for v in values], [v[2] for v in values]],
-                    marker="o", capsize=3, label=f"{label} (n={'/'.join(map(str, counts))})",
-                    color=colour_of.get(label))
+                    marker=MARKERS[k % len(MARKERS)], linestyle=LINES[k % len(LINES)], capsize=3,
+                    label=f"{label} (n={'/'.join(map(str, counts))})", color=colour_of.get(label))
     ax.set_title(title)
     ax.set_ylim(-5, 105)
     ax.grid(alpha=0.3)
@@ -191,12 +201,18 @@ def bars(sweep, out):
 
 
 def horizon(sweep, out):
+    # One line per world and method: a blender that does not plan (rmpflow) has no horizon, and
+    # pooling it with the planners' rows would draw it as theirs.
     groups = defaultdict(lambda: defaultdict(list))
     for row in sweep.rows:
-        groups[f"{row['metrics']['env']}"][row["metrics"]["horizon"]].append(row)
+        m = row["metrics"]
+        blender = m.get("method", "?")
+        if blender == "rmpflow" or m.get("horizon") is None:
+            continue
+        groups[f"{m['env']} {blender}"][m["horizon"]].append(row)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for ax, (metric, name) in zip(axes, [("success", "success"), ("safe", "safe")]):
-        plot_lines(ax, groups, metric, f"HiPBOT {name} against the horizon")
+    for ax, (metric, name) in zip(axes, [("success", "collision-free success"), ("safe", "safe (no collision)")]):
+        plot_lines(ax, groups, metric, f"{name} against the rollout horizon")
         ax.set_xlabel("horizon h [steps]")
         ax.set_ylabel("% of episodes")
     axes[0].legend(fontsize=8)
