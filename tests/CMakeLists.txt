@@ -159,10 +159,13 @@ target_link_libraries(envs_test PRIVATE hipbot::envs_planar hipbot::envs_mema)
 hipbot_test(blending_test blending/agent_blend_test.cc)
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
-# Every shipped experiment file loads and validates.
-foreach(config quick table1_static table2_dynamic stress_methods stress_hipbot horizon_ablation
-               panda_obstacles mema
-               solver_ablation reach_ablation)
+# Every shipped experiment file loads and validates (run_defaults.yaml is the run-config schema's
+# output, tested in RunConfig.ShippedDefaultsFileIsTheSchemasOutput). CONFIGURE_DEPENDS: a new
+# file gets its test at the next build.
+file(GLOB shipped_experiments CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/experiments/configs/*.yaml")
+list(REMOVE_ITEM shipped_experiments "${PROJECT_SOURCE_DIR}/experiments/configs/run_defaults.yaml")
+foreach(path ${shipped_experiments})
+  get_filename_component(config ${path} NAME_WE)
   add_test(NAME experiment_config_${config}_validates
            COMMAND ${HIPBOT_CLI} experiment ${PROJECT_SOURCE_DIR}/experiments/configs/${config}.yaml
                    --out ${CMAKE_CURRENT_BINARY_DIR}/validate_${config} --validate-only)
