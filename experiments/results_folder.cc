@@ -114,6 +114,11 @@ std::string rate_text(int part, int whole) {
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(); }
 
+json wilson_json(int part, int whole) {
+  const Interval ci = wilson_percent(part, whole);
+  return {number_or_null(ci.low), number_or_null(ci.high)};
+}
+
 bool complete(const FolderContents& f) { return f.expected > 0 && f.held == f.expected && f.errors == 0; }
 
 std::string commits_text(const FolderContents& f) {
@@ -321,10 +326,8 @@ json report_json(const FolderContents& f) {
                       {"failed", g.failed},
                       {"suc_percent", number_or_null(percent(g.success, ok))},
                       {"safe_percent", number_or_null(percent(g.safe, ok))},
-                      {"suc_wilson95", {number_or_null(wilson_percent(g.success, ok).low),
-                                        number_or_null(wilson_percent(g.success, ok).high)}},
-                      {"safe_wilson95", {number_or_null(wilson_percent(g.safe, ok).low),
-                                         number_or_null(wilson_percent(g.safe, ok).high)}},
+                      {"suc_wilson95", wilson_json(g.success, ok)},
+                      {"safe_wilson95", wilson_json(g.safe, ok)},
                       {"d2g_mean", number_or_null(d2g.mean)},
                       {"d2g_std", number_or_null(d2g.sd)},
                       {"length_unit", g.unit},

@@ -194,6 +194,13 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
   EXPECT_NE(table.find("| method=hipbot | 4 | 33 [6, 79] | 67 [21, 94] | 20.0 +- 10.0 px | 300.0 +- 200.0 | 2000 | 1 |"),
             std::string::npos)
       << table;
+  FolderContents folder;
+  folder.rows.rows = rows;
+  const json group = report_json(folder).at("groups").at(0);
+  EXPECT_NEAR(group.at("suc_wilson95").at(0).get<double>(), 6.149, 1e-3);
+  EXPECT_NEAR(group.at("suc_wilson95").at(1).get<double>(), 79.234, 1e-3);
+  EXPECT_NEAR(group.at("safe_wilson95").at(0).get<double>(), 20.766, 1e-3);
+  EXPECT_NEAR(group.at("safe_wilson95").at(1).get<double>(), 93.851, 1e-3);
 }
 
 }  // namespace
