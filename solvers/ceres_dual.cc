@@ -178,6 +178,12 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     const double largest = Eigen::Map<const Eigen::VectorXd>(gradient.data(), dual.size())
                                .cwiseAbs().maxCoeff();
     objective_scale = largest > 0.0 ? 1.0 / largest : 1.0;
+    // Ceres cannot be stopped before its first evaluation: do not start it when that, and the
+    // finishing work, would not fit.
+    if (budget.after_evaluation()) {
+      out_of_time = true;
+      break;
+    }
     stopping_test.start_round(result.iterations);
     ceres::Solve(ceres_options, gradient_problem, x.data(), &summary);
     result.iterations += static_cast<int>(summary.iterations.size()) - 1;  // without iteration 0
@@ -194,8 +200,6 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     if (!restart.restart_after(progress.last_residual())) break;
   }
 
-  double value = 0.0;
-  const bool finite = dual.evaluate(x.data(), &value, nullptr);
   if (progress.met()) {
     result.status = Status::kConverged;
   } else if (out_of_time) {
@@ -204,15 +208,14 @@ void CeresDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
              result.iterations >= options.max_iter) {
     result.status = Status::kIterationLimit;
   } else {
-    result.status = finite ? Status::kStalled : Status::kNumericalFailure;
+    result.status = Status::kStalled;
   }
   result.message = "Ceres " + std::string(ceres::TerminationTypeToString(summary.termination_type)) +
                    " (" + summary.message + "), residual " +
                    number_text(progress.last_residual(), 3) + " (tol " +
                    number_text(options.tol, 3) + ") after " + std::to_string(result.iterations) +
                    " iterations";
-  if (result.status == Status::kNumericalFailure) return;
-  progress.finish(x.data());
+  progress.finish(x.data());  // numerical_failure, without a plan, when the point overflows
 }
 
 }  // namespace hipbot::solvers

@@ -129,24 +129,34 @@ class RestartPolicy {
 };
 
 // The time budget of an optimiser that calls evaluate() and cannot be interrupted inside it (nor
-// inside its line search): spent once the clock has expired or one more evaluation as long as
-// the last would not fit the time left.
+// inside its line search): spent once the clock has expired or when one more evaluation as long
+// as the last, and the finishing work after it, would not fit the time left.
 class EvaluationBudget {
  public:
-  explicit EvaluationBudget(const SolveClock& clock) : clock_(clock) {}
+  // Intervals count from here, so that the setup before (the dual's construction, the first
+  // recentring: a few passes over C) is not taken for the length of an evaluation.
+  explicit EvaluationBudget(const SolveClock& clock)
+      : clock_(clock), last_end_s_(clock.elapsed_s()) {}
   // After each evaluation; returns spent().
   bool after_evaluation() {
     const double now_s = clock_.elapsed_s();
     const double evaluation_s = now_s - last_end_s_;
     last_end_s_ = now_s;
-    spent_ = spent_ || clock_.expired() || evaluation_s > clock_.remaining_s();
+    spent_ = spent_ || clock_.expired() ||
+             (1.0 + kFinishingEvaluations) * evaluation_s > clock_.remaining_s();
     return spent_;
   }
   bool spent() const { return spent_; }
 
  private:
+  // After the optimiser stops, DualProgress::finish evaluates the final point once more and
+  // Solver::solve scores the plan (a pass of logarithms over C): about two evaluations, measured
+  // here in the evaluations of this solve rather than guessed per entry, because their cost in
+  // seconds differs by machine (the fixed per-entry reserve alone let ceres_dual overrun 0.5 s
+  // by 36 % at 2000 x 2000 on a machine 1.5-2x slower than the one it was measured on).
+  static constexpr double kFinishingEvaluations = 2.0;
   const SolveClock& clock_;
-  double last_end_s_ = 0.0;
+  double last_end_s_;
   bool spent_ = false;
 };
 

@@ -127,6 +127,12 @@ void NloptDualSolver::do_solve(const OtProblem& problem, const SolverOptions& op
     const double largest = Eigen::Map<const Eigen::VectorXd>(gradient.data(), dimension)
                                .cwiseAbs().maxCoeff();
     callback.objective_scale = largest > 0.0 ? 1.0 / largest : 1.0;
+    // NLopt cannot be stopped before its first evaluation: do not start it when that, and the
+    // finishing work, would not fit (NLopt's own answer to a budget spent at the start).
+    if (callback.budget.after_evaluation()) {
+      code = NLOPT_MAXTIME_REACHED;
+      break;
+    }
     nlopt_set_maxeval(optimiser.get(), std::max(options.max_iter - callback.evaluations, 1));
     double value = 0.0;
     code = nlopt_optimize(optimiser.get(), x.data(), &value);
