@@ -68,6 +68,7 @@ struct EpisodeMetrics {
   int collisions = 0;     // steps in collision
   double d2g = 0.0;       // final distance to the goal
   int steps = 0;          // steps used; max_steps when the goal was not reached
+  double dt_s = 0.0;      // the plant's step, s: TS in seconds is steps * dt_s (dt differs by world)
   int plans = 0;
   int plan_fallbacks = 0;  // plans that failed; the previous beta stayed in force
   int plans_limited = 0;   // plans used although cut short (iteration, time limit, stall)
@@ -163,6 +164,7 @@ void run_real_time(Plant& plant, Blender& blender, const EpisodeOptions& options
 template <typename Plant>
 void run_control_loop(Plant& plant, Blender& blender, const EpisodeOptions& options,
                       Eigen::MatrixXd beta, EpisodeMetrics& m, const PlanObserver& observer = {}) {
+  m.dt_s = plant.dt();
   std::vector<double> latencies;
   if (!blender.plans()) {
     while (!plant.finished()) plant.advance(beta);

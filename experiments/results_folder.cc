@@ -25,7 +25,7 @@ struct ReportGroup {
   json params;
   int episodes = 0, failed = 0, success = 0, safe = 0;
   std::string unit;  // the world's length unit
-  std::vector<double> d2g, steps, hz;
+  std::vector<double> d2g, steps, seconds, hz;  // seconds: steps * the row's dt_s, where recorded
 };
 
 std::vector<ReportGroup> report_groups(const std::vector<json>& rows) {
@@ -54,7 +54,12 @@ std::vector<ReportGroup> report_groups(const std::vector<json>& rows) {
     if (const blending::World* world = blending::WorldRegistry::instance().find(m.value("env", ""))) {
       g.unit = world->info().length_unit;
     }
-    if (m.contains("steps") && m.at("steps").is_number()) g.steps.push_back(m.at("steps").get<double>());
+    if (m.contains("steps") && m.at("steps").is_number()) {
+      g.steps.push_back(m.at("steps").get<double>());
+      if (m.contains("dt_s") && m.at("dt_s").is_number()) {
+        g.seconds.push_back(m.at("steps").get<double>() * m.at("dt_s").get<double>());
+      }
+    }
     // A fixed blend never plans: rows of older versions gave it a "rate" of the loop alone.
     const blending::BlenderType* blender = blending::BlenderRegistry::instance().find(m.value("method", ""));
     const bool plans = blender == nullptr || blender->info().plans;
@@ -131,8 +136,8 @@ std::string commits_text(const FolderContents& f) {
 
 std::string report_markdown(const std::vector<json>& rows) {
   std::ostringstream out;
-  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G | TS [steps] | planning [Hz] | failed |\n"
-      << "|---|---|---|---|---|---|---|---|\n";
+  out << "| parameters | episodes | SUC [%] | SAFE [%] | D2G | TS [steps] | TS [s] | planning [Hz] | failed |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const ReportGroup& g : report_groups(rows)) {
     const int ok = g.episodes - g.failed;
     const std::string suc = rate_text(g.success, ok), safe = rate_text(g.safe, ok);
@@ -141,11 +146,11 @@ std::string report_markdown(const std::vector<json>& rows) {
     const std::string d2g_format = std::string(g.unit == "m" ? "%.3f +- %.3f " : "%.1f +- %.1f ") + g.unit;
     out << "| " << g.label << " | " << g.episodes << " | " << suc << " | " << safe << " | "
         << format_mean_std(g.d2g, d2g_format.c_str()) << " | " << format_mean_std(g.steps, "%.1f +- %.1f")
-        << " | " << hz << " | " << g.failed << " |\n";
+        << " | " << format_mean_std(g.seconds, "%.2f +- %.2f") << " | " << hz << " | " << g.failed << " |\n";
   }
   out << "\nSUC and SAFE over the episodes that ran, with their 95 % Wilson intervals in brackets; D2G and TS: "
-         "mean +- sample standard deviation; "
-         "planning: mean rate over episodes that planned.\n";
+         "mean +- sample standard deviation (TS in seconds: steps x the world's dt; - for rows made before dt "
+         "was recorded); planning: mean rate over episodes that planned.\n";
   return out.str();
 }
 
@@ -319,7 +324,8 @@ json report_json(const FolderContents& f) {
   json groups = json::array();
   for (const ReportGroup& g : report_groups(f.rows.rows)) {
     const int ok = g.episodes - g.failed;
-    const MeanStd d2g = mean_std(g.d2g), steps = mean_std(g.steps), hz = mean_std(g.hz);
+    const MeanStd d2g = mean_std(g.d2g), steps = mean_std(g.steps), seconds = mean_std(g.seconds),
+                  hz = mean_std(g.hz);
     groups.push_back({{"parameters", g.params},
                       {"label", g.label},
                       {"episodes", g.episodes},
@@ -333,6 +339,8 @@ json report_json(const FolderContents& f) {
                       {"length_unit", g.unit},
                       {"ts_mean", number_or_null(steps.mean)},
                       {"ts_std", number_or_null(steps.sd)},
+                      {"ts_s_mean", number_or_null(seconds.mean)},
+                      {"ts_s_std", number_or_null(seconds.sd)},
                       {"planning_hz", number_or_null(hz.mean)}});
   }
   return {{"experiment", f.experiment_name},
@@ -350,7 +358,7 @@ json report_json(const FolderContents& f) {
 std::string report_csv(const FolderContents& f) {
   const json report = report_json(f);
   const char* columns[] = {"label", "episodes", "failed", "suc_percent", "safe_percent", "d2g_mean", "d2g_std",
-                           "length_unit", "ts_mean", "ts_std", "planning_hz"};
+                           "length_unit", "ts_mean", "ts_std", "ts_s_mean", "ts_s_std", "planning_hz"};
   std::ostringstream out;
   for (size_t c = 0; c < std::size(columns); ++c) out << (c ? "," : "") << columns[c];
   out << '\n';

@@ -261,6 +261,7 @@ RunOutcome run_episode(const RunSpec& spec) {
            {"collisions", m.collisions},
            {"d2g", m.d2g},
            {"steps", m.steps},
+           {"dt_s", m.dt_s},
            {"resolve_clamps", m.resolve_clamps}};
   if (type.info().uses_solver) row["solver"] = type.solver(spec.blender_section());
   if (plans) {

@@ -57,5 +57,19 @@ TEST(EpisodeRun, TheExampleWorldRunsAnEpisodeThroughTheRegistry) {
   EXPECT_THROW(resolve_run_config({{"env", "corridor"}, {"corridor", {{"goal", "far"}}}}), ConfigError);
 }
 
+// Every world's row carries its step, so that TS can be reported in seconds (dt differs by world:
+// 0.05 s planar, 0.01 s Panda and MEMA, as run_defaults.yaml sets them).
+TEST(EpisodeRun, EveryWorldsRowCarriesItsStep) {
+  const nlohmann::json short_planar{{"world", {{"max_steps", 3}}}}, short_arm{{"max_steps", 3}};
+  for (const auto& [env, dt] : {std::pair<const char*, double>{"box", 0.05}, {"maze", 0.05}, {"panda", 0.01},
+                                {"mema", 0.01}}) {
+    SCOPED_TRACE(env);
+    const bool planar = std::string(env) == "box" || std::string(env) == "maze";
+    const RunSpec spec =
+        resolve_run_config({{"env", env}, {"method", "rmpflow"}, {env, planar ? short_planar : short_arm}});
+    EXPECT_EQ(run_episode(spec).row.at("dt_s").get<double>(), dt);
+  }
+}
+
 }  // namespace
 }  // namespace hipbot::experiments

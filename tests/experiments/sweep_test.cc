@@ -183,15 +183,17 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
     return json{{"key", std::to_string(seed)},
                 {"params", {{"method", "hipbot"}, {"seed", seed}}},
                 {"status", "ok"},
-                {"metrics", {{"env", "box"}, {"success", success}, {"safe", safe}, {"d2g", d2g}, {"steps", steps}, {"planning_hz", hz}}}};
+                {"metrics", {{"env", "box"}, {"success", success}, {"safe", safe}, {"d2g", d2g}, {"steps", steps},
+                             {"dt_s", 0.05}, {"planning_hz", hz}}}};
   };
   std::vector<json> rows{row(1, true, true, 10.0, 100, 1000.0), row(2, false, true, 20.0, 500, 3000.0),
                          row(3, false, false, 30.0, 300, 2000.0)};
   rows.push_back(json{{"key", "4"}, {"params", {{"method", "hipbot"}, {"seed", 4}}}, {"status", "error"}, {"message", "boom"}});
   const std::string table = report_markdown(rows);
   // 3 episodes ran, 1 failed: SUC 1/3, SAFE 2/3 (95 % Wilson intervals [6.1, 79.2] and
-  // [20.8, 93.9] %); D2G 20 +- 10 (sample std), TS 300 +- 200, 2000 Hz.
-  EXPECT_NE(table.find("| method=hipbot | 4 | 33 [6, 79] | 67 [21, 94] | 20.0 +- 10.0 px | 300.0 +- 200.0 | 2000 | 1 |"),
+  // [20.8, 93.9] %); D2G 20 +- 10 (sample std), TS 300 +- 200 steps = 15 +- 10 s at dt 0.05 s, 2000 Hz.
+  EXPECT_NE(table.find("| method=hipbot | 4 | 33 [6, 79] | 67 [21, 94] | 20.0 +- 10.0 px | 300.0 +- 200.0 | "
+                       "15.00 +- 10.00 | 2000 | 1 |"),
             std::string::npos)
       << table;
   FolderContents folder;
@@ -201,6 +203,8 @@ TEST(Sweep, ReportAgainstHandComputedNumbers) {
   EXPECT_NEAR(group.at("suc_wilson95").at(1).get<double>(), 79.234, 1e-3);
   EXPECT_NEAR(group.at("safe_wilson95").at(0).get<double>(), 20.766, 1e-3);
   EXPECT_NEAR(group.at("safe_wilson95").at(1).get<double>(), 93.851, 1e-3);
+  EXPECT_NEAR(group.at("ts_s_mean").get<double>(), 15.0, 1e-12);
+  EXPECT_NEAR(group.at("ts_s_std").get<double>(), 10.0, 1e-12);
 }
 
 }  // namespace
