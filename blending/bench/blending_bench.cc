@@ -12,8 +12,9 @@ namespace {
 using namespace hipbot;
 
 void plan_repeatedly(benchmark::State& state, const char* method,
-                     const blending::PlanningProblem& problem) {
-  auto blender = blending::BlenderRegistry::instance().get(method).make(nlohmann::json::object(), {});
+                     const blending::PlanningProblem& problem,
+                     const nlohmann::json& settings = nlohmann::json::object()) {
+  auto blender = blending::BlenderRegistry::instance().get(method).make(settings, {});
   Eigen::MatrixXd beta = Eigen::MatrixXd::Ones(problem.experts(), problem.agents());
   for (auto _ : state) {
     beta = blender->plan(problem, beta).beta;
@@ -24,7 +25,8 @@ void plan_repeatedly(benchmark::State& state, const char* method,
                                                      benchmark::Counter::kIsRate);
 }
 
-void maze_plan(benchmark::State& state, const char* method, int horizon) {
+void maze_plan(benchmark::State& state, const char* method, int horizon,
+               const nlohmann::json& settings = nlohmann::json::object()) {
   envs::MazeWorldConfig config;
   config.obstacles = 20;
   const envs::PlanarWorld world = envs::make_maze_world(config, 3);
@@ -33,7 +35,7 @@ void maze_plan(benchmark::State& state, const char* method, int horizon) {
   cost.horizon = horizon;
   const envs::PlanarRolloutEvaluator evaluator(bank, world.config(), cost);
   const envs::PlanningState s = envs::snapshot(world);
-  plan_repeatedly(state, method, envs::PlanarPlanningProblem(evaluator, s));
+  plan_repeatedly(state, method, envs::PlanarPlanningProblem(evaluator, s), settings);
 }
 
 void BM_HipbotPlanMaze20(benchmark::State& state) { maze_plan(state, "hipbot", 10); }
@@ -41,6 +43,16 @@ BENCHMARK(BM_HipbotPlanMaze20)->Unit(benchmark::kMicrosecond);
 
 void BM_HipbiPlanMaze20(benchmark::State& state) { maze_plan(state, "hipbi", 50); }
 BENCHMARK(BM_HipbiPlanMaze20)->Unit(benchmark::kMillisecond);
+
+// HiPBI's sampler as it was before dd31edb (spread 1.0: concentration 1, no warm-start mix
+// towards uniform): repeated plans collapse the Dirichlet mean onto a vertex, its samples' other
+// temperatures are exactly 0, and blend_experts skips those experts in every rollout step (about
+// 1 of 24 evaluated against 21 of 24 at the defaults, counted in issue 18). Cheaper per plan, and
+// the reason the HiPBI / HiPBOT ratio was ~22 before dd31edb; the defaults succeed far more often.
+void BM_HipbiPlanMaze20CollapsedSampler(benchmark::State& state) {
+  maze_plan(state, "hipbi", 50, {{"initial_spread", 1.0}, {"warm_start_mix", 0.0}});
+}
+BENCHMARK(BM_HipbiPlanMaze20CollapsedSampler)->Unit(benchmark::kMillisecond);
 
 // The Panda box-to-box world with 3 constant-velocity obstacles, the 8 + 4 experts, one thread.
 // HiPBOT: the cost matrix at h = 10 (12 rollouts), then the UOT plan (issue target >= 500 Hz;
