@@ -10,6 +10,7 @@
 
 #include "blending/blender_registry.h"
 #include "blending/world.h"
+#include "experiments/build_info.h"
 #include "experiments/output_files.h"
 #include "experiments/provenance.h"
 
@@ -130,6 +131,24 @@ std::string commits_text(const FolderContents& f) {
   std::string out;
   for (const std::string& c : f.commits) out += (out.empty() ? "" : ", ") + c;
   return out.empty() ? "none" : out;
+}
+
+// The distinct commands of the folder's history, the binary named without its folder (an
+// installed copy's path says nothing about the results).
+std::string commands_text(const FolderContents& f) {
+  std::vector<std::string> commands;
+  for (const json& entry : f.meta.value("history", json::array())) {
+    std::string line = entry.value("command_line", std::string());
+    if (line.empty()) continue;
+    const size_t space = line.find(' ');
+    const size_t slash = line.rfind('/', space);
+    if (slash != std::string::npos) line.erase(0, slash + 1);
+    if (std::find(commands.begin(), commands.end(), line) == commands.end()) commands.push_back(line);
+  }
+  if (commands.empty()) return "commands not recorded";
+  std::string out;
+  for (const std::string& c : commands) out += (out.empty() ? "`" : "; `") + c + "`";
+  return out;
 }
 
 }  // namespace
@@ -314,6 +333,8 @@ std::string report_document(const FolderContents& f) {
   }
   out << "; commits: " << commits_text(f) << "; dates: "
       << (f.first_date.empty() ? std::string("unknown") : f.first_date + " to " + f.last_date) << "\n\n";
+  out << "Made by " << commands_text(f) << "; this report by `hipbot report " << f.dir << "` (hipbot "
+      << build_commit() << ").\n\n";
   for (const std::string& problem : f.problems) out << "- " << problem << '\n';
   if (!f.problems.empty()) out << '\n';
   out << report_markdown(f.rows.rows);

@@ -243,6 +243,23 @@ TEST(ResultsStore, RowsOfAnotherCommitNeedConsent) {
   fs::remove_all(dir);
 }
 
+// report.md's header names the command that made the episodes (the binary without its folder)
+// and the report's own command and commit, so a table pasted elsewhere says how to remake it.
+TEST(ResultsStore, TheReportNamesTheCommandsAndCommitThatMadeIt) {
+  const fs::path dir = fresh_dir("provenance");
+  const char* argv[] = {"/opt/somewhere/bin/hipbot", "experiment", "tiny.yaml", "--out", "x"};
+  set_command_line(5, argv);
+  run_sweep(load_experiment(kTiny), dir.string(), quiet());
+  run_sweep(load_experiment(kTiny), dir.string(), quiet());  // the same command again: listed once
+  set_command_line(0, argv);
+  const std::string report = report_document(read_folder(dir.string(), "dir"));
+  EXPECT_NE(report.find("Made by `hipbot experiment tiny.yaml --out x`; this report by `hipbot report " +
+                        dir.string() + "` (hipbot " + build_commit() + ")."),
+            std::string::npos)
+      << report;
+  fs::remove_all(dir);
+}
+
 TEST(ResultsStore, MergeSaysWhatItHoldsAndRefusesWhatItCannotJoin) {
   const Experiment e = load_experiment(kTiny);
   std::vector<std::string> shards;
