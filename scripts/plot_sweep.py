@@ -34,6 +34,7 @@ import yaml  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULTS = os.path.join(HERE, "..", "experiments", "configs", "run_defaults.yaml")
 
+from provenance import folder_commits, save_figure  # noqa: E402
 from results_rows import standing_rows  # noqa: E402
 
 
@@ -149,7 +150,7 @@ def stress(sweep, out):
     axes[0][0].legend(fontsize=7)
     fig.suptitle(f"{sweep.config.get('name')}: {len(sweep.rows)} episodes")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, [sweep.folder], folder_commits(sweep.folder), dpi=110)
 
 
 def short_setup(label):
@@ -197,7 +198,7 @@ def bars(sweep, out):
     axes[0][0].legend(fontsize=7, loc="lower left")
     fig.suptitle(f"{sweep.config.get('name')}: {len(sweep.rows)} episodes, 95 % Wilson intervals")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, [sweep.folder], folder_commits(sweep.folder), dpi=110)
 
 
 def horizon(sweep, out):
@@ -217,7 +218,7 @@ def horizon(sweep, out):
         ax.set_ylabel("% of episodes")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, [sweep.folder], folder_commits(sweep.folder), dpi=110)
 
 
 def rates(sweep, out):
@@ -237,7 +238,7 @@ def rates(sweep, out):
     ax.set_title(f"{sweep.config.get('name')}: measured planning rate per method (one thread;\n"
                  "'A N ms' rows act on a simulated latency of N ms)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, [sweep.folder], folder_commits(sweep.folder), dpi=110)
 
 
 def box_value(sweep, row, key):
@@ -284,7 +285,7 @@ def reach(sweep, out):
         ax.legend(fontsize=7)
     fig.suptitle("Measured success beside the reach model (papers/feasibility_2d.md point 3)")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, [sweep.folder], folder_commits(sweep.folder), dpi=110)
 
 
 def main():

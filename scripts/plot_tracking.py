@@ -13,10 +13,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from provenance import csv_commit, save_figure  # noqa: E402
+
 
 def read(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     return {key: [float(r[key]) for r in rows] for key in rows[0]}
 
 
@@ -42,7 +44,8 @@ def main():
     axes[0].legend(fontsize=8)
     fig.suptitle(args.title)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=110)
+    paths = [run.rsplit("=", 1)[1] for run in args.runs]
+    save_figure(fig, args.out, paths, {c for c in map(csv_commit, paths) if c}, dpi=110)
     print(args.out)
 
 

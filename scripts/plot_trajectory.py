@@ -11,6 +11,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
+from provenance import csv_commit, save_figure  # noqa: E402
+
 
 def read(path):
     world = {"obstacles": []}
@@ -63,7 +65,8 @@ def main():
     ax.set_title(args.title)
     ax.legend(loc="upper right", fontsize=8)
     out = args.out or args.csv.rsplit(".", 1)[0] + ".png"
-    fig.savefig(out, dpi=120, bbox_inches="tight")
+    commit = csv_commit(args.csv)
+    save_figure(fig, out, [args.csv], {commit} if commit else set(), dpi=120, bbox_inches="tight")
     print(out)
 
 

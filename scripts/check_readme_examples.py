@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Runs every `hipbot run` and `hipbot agree` example of README.md, and the plot commands that
+follow them, in a scratch folder, and checks that each shows what it is there to show:
+
+- the episode runs (exit 0, a row with status fields);
+- a planning method plans (plans >= 1); in `async-sim` with a fixed latency, its first plan
+  takes effect before the episode ends (steps x dt > the latency), otherwise the episode is the
+  fixed blend's ("RMPflow in disguise");
+- a plot command writes its PNG.
+
+    /usr/bin/python3 scripts/check_readme_examples.py --hipbot build/experiments/hipbot --work DIR
+
+Commands are found as README's indented code lines starting with build/experiments/hipbot run,
+build/experiments/hipbot agree or /usr/bin/python3 scripts/plot_trajectory.py / plot_tracking.py (the
+sweep plots are made by reproduce_all.sh's own steps; continuation lines ending in a
+backslash joined, `# ...` comments and `[optional]` parts dropped). Exit 1 when any check fails."""
+import argparse
+import json
+import os
+import re
+import shlex
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PREFIXES = ("build/experiments/hipbot run ", "build/experiments/hipbot agree ", "/usr/bin/python3 scripts/plot_trajectory.py",
+            "/usr/bin/python3 scripts/plot_tracking.py")
+
+
+def readme_commands(path):
+    commands, pending = [], None
+    with open(path) as f:
+        for line in f:
+            if pending is not None:
+                pending += " " + line.strip()
+            elif line.startswith("    ") and line[4:].startswith(PREFIXES):
+                pending = line.strip()
+            else:
+                continue
+            if pending.endswith("\\"):
+                pending = pending[:-1].rstrip()
+                continue
+            command = re.sub(r"\s+#.*$", "", pending)
+            command = re.sub(r"\s*\[[^\]]*\]", "", command)
+            commands.append(command)
+            pending = None
+    return commands
+
+
+def check_run(words, row):
+    problems = []
+    if "plans" in row:
+        if row["plans"] < 1:
+            problems.append("a planning method that never planned")
+        if row.get("mode") == "async-sim" and "--latency-ms" in words:
+            latency_s = float(words[words.index("--latency-ms") + 1]) / 1000.0
+            if row["steps"] * row["dt_s"] <= latency_s:
+                problems.append(f"the episode ended at step {row['steps']} ({row['steps'] * row['dt_s']:.2f} s), "
+                                f"before its first plan took effect ({latency_s:g} s): the fixed blend's episode")
+    return problems
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--hipbot", required=True)
+    parser.add_argument("--work", required=True)
+    parser.add_argument("--readme", default=os.path.join(ROOT, "README.md"))
+    args = parser.parse_args()
+    os.makedirs(args.work, exist_ok=True)
+    commands = readme_commands(args.readme)
+    if not commands:
+        raise SystemExit(f"{args.readme}: no example commands found")
+    failures = 0
+    for command in commands:
+        words = shlex.split(command)
+        if words[0] == "build/experiments/hipbot":
+            words[0] = os.path.abspath(args.hipbot)
+        elif words[0] == "/usr/bin/python3":
+            words[1] = os.path.join(ROOT, words[1])
+        is_run = len(words) > 1 and words[1] == "run"
+        if is_run and "--json" not in words:
+            words.append("--json")
+        done = subprocess.run(words, cwd=args.work, capture_output=True, text=True)
+        problems = [] if done.returncode == 0 else [f"exit {done.returncode}: {done.stderr.strip()[-300:]}"]
+        summary = ""
+        if is_run and not problems:
+            row = json.loads(done.stdout.strip().splitlines()[-1])
+            problems += check_run(words, row)
+            summary = (f"{'success' if row['success'] else 'no success'}, steps {row['steps']}, "
+                       f"d2g {row['d2g']:.3g}" + (f", {row['plans']} plans" if "plans" in row else ""))
+        if words[0] == "/usr/bin/python3" and not problems:
+            png = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
+            if not png.endswith(".png") or not os.path.exists(os.path.join(args.work, png)):
+                problems.append(f"wrote no PNG (printed {png!r})")
+            summary = png
+        status = "FAIL" if problems else "ok"
+        failures += bool(problems)
+        print(f"   {status}: {command}" + (f"  -> {summary}" if summary else ""))
+        for problem in problems:
+            print(f"         {problem}")
+    print(f"   {len(commands) - failures} of {len(commands)} README examples show what they are there to show")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,199 @@
+#!/usr/bin/env bash
+# Regenerates every table and figure of papers/hipbot/ from fresh experiment runs, runs every
+# `hipbot run` example of README.md and checks it shows what README says, and reruns the
+# benchmarks that BENCHMARKS.md quotes; prints the time of each step.
+#
+#   bash scripts/reproduce_all.sh                 # everything, about 70 min on 2 cores
+#   bash scripts/reproduce_all.sh --quick         # the same path on one seed per cell, < 5 min
+#   bash scripts/reproduce_all.sh --only mema,readme_examples   # some steps (names: --list)
+#
+# Full runs write the tables to papers/hipbot/, the figures to papers/hipbot/figures/ (each with
+# a sidecar <name>.json and PNG metadata naming its command and commits: scripts/provenance.py),
+# the experiment folders to results/<experiment>/ (a folder left by an earlier run is moved to
+# results/<experiment>.previous first) and the benchmark outputs to results/benchmarks/.
+# --quick writes all of it under build/reproduce-quick/ and leaves papers/ and results/ alone.
+# Options: --jobs N (default: the cores), --out DIR (where --quick writes), --list.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+quick=0
+only=""
+jobs="$(nproc)"
+quick_out="build/reproduce-quick"  # relative to the checkout: commands are recorded as run
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --only) only="$2"; shift ;;
+    --only=*) only="${1#--only=}" ;;
+    --jobs) jobs="$2"; shift ;;
+    --out) quick_out="$2"; shift ;;
+    --list) only="__list__" ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) echo "reproduce_all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+steps=(tables solver_ablation panda mema horizon_ablation reach_ablation stress calibration
+       readme_examples benchmarks)
+if [ "$only" = "__list__" ]; then printf '%s\n' "${steps[@]}"; exit 0; fi
+if [ -n "$only" ]; then
+  for step in ${only//,/ }; do
+    [[ " ${steps[*]} " == *" $step "* ]] || { echo "--only: unknown step '$step' (known: ${steps[*]})" >&2; exit 2; }
+  done
+fi
+wanted() { [ -z "$only" ] || [[ ",$only," == *",$1,"* ]]; }
+
+bash scripts/build.sh >/dev/null
+hipbot="build/experiments/hipbot"
+py=/usr/bin/python3
+
+if [ "$quick" = 1 ]; then
+  out="$quick_out"
+  rm -rf "$out"
+  pages="$out/papers"
+  results="$out/results"
+else
+  out="."
+  pages="papers/hipbot"
+  results="results"
+fi
+figures="$pages/figures"
+configs="$out/configs"
+mkdir -p "$figures" "$results" "$configs"
+
+# The experiment file a step runs: the shipped one, or in --quick a copy on each cell's first seed.
+config_of() {
+  local name="$1" source="experiments/configs/$1.yaml"
+  if [ "$quick" = 0 ]; then echo "$source"; return; fi
+  "$py" - "$source" "$configs/$name.yaml" <<'PY'
+import sys, yaml
+with open(sys.argv[1]) as f:
+    text = f.read()
+config = yaml.safe_load(text)
+config["seeds"]["count"] = 1
+with open(sys.argv[2], "w") as f:
+    f.write(f"# {sys.argv[1]} on one seed per cell (scripts/reproduce_all.sh --quick)\n")
+    yaml.safe_dump(config, f, sort_keys=False)
+PY
+  echo "$configs/$name.yaml"
+}
+
+# Runs an experiment into results/<name> from scratch and writes its report.md.
+experiment() {
+  local name="$1" dir="$results/$1"
+  if [ -d "$dir" ]; then rm -rf "$dir.previous"; mv "$dir" "$dir.previous"; fi
+  local config log="$results/$1.log"
+  config="$(config_of "$name")"
+  if ! "$hipbot" experiment "$config" --out "$dir" --jobs "$jobs" >"$log" 2>&1; then
+    tail -20 "$log" >&2
+    echo "reproduce_all.sh: hipbot experiment $config failed (log: $log)" >&2
+    exit 1
+  fi
+  "$hipbot" report "$dir" >/dev/null
+  echo "   $name: $(tail -1 "$log")"
+}
+
+step_start=0
+begin() { step_start=$SECONDS; echo "== $1"; }
+finish() { echo "   $1: $((SECONDS - step_start)) s"; }
+total_start=$SECONDS
+
+if wanted tables; then
+  begin "Tables 1 and 2 (REPRODUCTION.md)"
+  experiment table1_static
+  experiment table2_dynamic
+  "$py" scripts/reproduction.py --table1 "$results/table1_static" --table2 "$results/table2_dynamic" \
+      --out "$pages/REPRODUCTION.md" >/dev/null
+  finish tables
+fi
+
+if wanted solver_ablation; then
+  begin "Solver ablation (solver_ablation.md, figures/planning_rates.png)"
+  experiment solver_ablation
+  "$py" scripts/report_page.py "$pages/solver_ablation.md" --title "Solver ablation (experiments/configs/solver_ablation.yaml)" \
+      --section "Every solver that takes the unbalanced problem, HiPBI and the black box" "$results/solver_ablation" >/dev/null
+  "$py" scripts/plot_sweep.py rates "$results/solver_ablation" --out "$figures/planning_rates.png" >/dev/null
+  finish solver_ablation
+fi
+
+if wanted panda; then
+  begin "Panda box-to-box (panda_obstacles.md, figures/panda_obstacles.png, figures/panda_rates.png)"
+  experiment panda_obstacles
+  "$py" scripts/report_page.py "$pages/panda_obstacles.md" --title "Panda box-to-box experiment (experiments/configs/panda_obstacles.yaml)" \
+      --section "1-5 static or moving sphere obstacles" "$results/panda_obstacles" >/dev/null
+  "$py" scripts/plot_sweep.py bars "$results/panda_obstacles" --out "$figures/panda_obstacles.png" >/dev/null
+  "$py" scripts/plot_sweep.py rates "$results/panda_obstacles" --out "$figures/panda_rates.png" >/dev/null
+  finish panda
+fi
+
+if wanted mema; then
+  begin "MEMA (mema.md, figures/mema_tracking.png)"
+  experiment mema_report
+  experiment mema
+  "$py" scripts/report_page.py "$pages/mema.md" --title "MEMA experiments" \
+      --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
+      --section "Held-out comparison at the defaults (experiments/configs/mema_report.yaml: a plan every step)" "$results/mema_report" \
+      --section "Ablations on the tuning seeds (experiments/configs/mema.yaml: a plan every 5 steps)" "$results/mema" >/dev/null
+  mkdir -p "$results/mema_tracking"
+  for method in rmpflow hipbot; do
+    "$hipbot" run --env mema --method "$method" --seed 100 --trajectory "$results/mema_tracking/$method.csv" >/dev/null
+  done
+  "$py" scripts/plot_tracking.py "RMPflow=$results/mema_tracking/rmpflow.csv" "HiPBOT h = 10=$results/mema_tracking/hipbot.csv" \
+      --title "MEMA, seed 100 (held out), the defaults: tracking error per agent" --out "$figures/mema_tracking.png" >/dev/null
+  finish mema
+fi
+
+if wanted horizon_ablation; then
+  begin "Horizon ablation (figures/horizon_ablation.png)"
+  experiment horizon_ablation
+  "$py" scripts/plot_sweep.py horizon "$results/horizon_ablation" --out "$figures/horizon_ablation.png" >/dev/null
+  finish horizon_ablation
+fi
+
+if wanted reach_ablation; then
+  begin "Reach ablation (figures/reach_ablation.png)"
+  experiment reach_ablation
+  "$py" scripts/plot_sweep.py reach "$results/reach_ablation" --out "$figures/reach_ablation.png" >/dev/null
+  finish reach_ablation
+fi
+
+if wanted stress; then
+  begin "Stress sweeps (figures/stress_methods.png, figures/stress_hipbot.png)"
+  experiment stress_methods
+  experiment stress_hipbot
+  "$py" scripts/plot_sweep.py stress "$results/stress_methods" --out "$figures/stress_methods.png" >/dev/null
+  "$py" scripts/plot_sweep.py stress "$results/stress_hipbot" --out "$figures/stress_hipbot.png" >/dev/null
+  finish stress
+fi
+
+if wanted calibration; then
+  begin "Maze calibrations (calibration.md)"
+  experiment maze_calibration
+  experiment maze_dynamic_calibration
+  "$py" scripts/report_page.py "$pages/calibration.md" --title "Maze calibrations (RMPflow against the paper's Table 1 and 2 rows)" \
+      --section "Static maze: obstacle count and radius (experiments/configs/maze_calibration.yaml)" "$results/maze_calibration" \
+      --section "Dynamic maze: obstacle count and the share heading across the path (experiments/configs/maze_dynamic_calibration.yaml)" "$results/maze_dynamic_calibration" >/dev/null
+  finish calibration
+fi
+
+if wanted readme_examples; then
+  begin "README examples (each run and checked: scripts/check_readme_examples.py)"
+  "$py" scripts/check_readme_examples.py --hipbot "$hipbot" --work "$results/readme_examples"
+  finish readme_examples
+fi
+
+if wanted benchmarks; then
+  begin "Benchmarks quoted in BENCHMARKS.md (outputs in $results/benchmarks)"
+  mkdir -p "$results/benchmarks"
+  bench_args=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+  [ "$quick" = 1 ] && bench_args=(--benchmark_min_time=0.01)
+  build/blending/bench/blending_bench "${bench_args[@]}" > "$results/benchmarks/blending_bench.txt" 2>&1
+  build/solvers/bench/solvers_bench "${bench_args[@]}" > "$results/benchmarks/solvers_bench.txt" 2>&1
+  "$hipbot" compare > "$results/benchmarks/compare.txt"
+  finish benchmarks
+fi
+
+echo "reproduce_all.sh: done in $((SECONDS - total_start)) s; outputs under $out"
+if [ "$quick" = 0 ]; then bash scripts/check_reports.sh; fi

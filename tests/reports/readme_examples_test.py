@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""scripts/check_readme_examples.py finds README's example commands as written and fails an
+episode that never used its planner (the HiPBI Panda example at 3.5 s per plan did that)."""
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import check_readme_examples as examples  # noqa: E402
+
+README = """# x
+
+    build/experiments/hipbot run --env box --method hipbot --seed 7
+    build/experiments/hipbot run --env maze --dynamic \\
+        --method hipbi --latency-ms 500 --seed 3 --json
+    /usr/bin/python3 scripts/plot_trajectory.py box.csv      # box.png
+    build/experiments/hipbot agree costs.jsonl [--solvers a,b]
+    build/experiments/hipbot experiment quick.yaml --out results/quick
+    /usr/bin/python3 scripts/plot_sweep.py stress results/stress_methods
+text build/experiments/hipbot run --env box (not a code line)
+"""
+
+
+class ReadmeExamples(unittest.TestCase):
+    def test_commands_are_found_joined_and_stripped(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".md", delete=False) as f:
+            f.write(README)
+        try:
+            self.assertEqual(examples.readme_commands(f.name), [
+                "build/experiments/hipbot run --env box --method hipbot --seed 7",
+                "build/experiments/hipbot run --env maze --dynamic --method hipbi --latency-ms 500 --seed 3 --json",
+                "/usr/bin/python3 scripts/plot_trajectory.py box.csv",
+                "build/experiments/hipbot agree costs.jsonl",
+            ])
+        finally:
+            os.unlink(f.name)
+
+    def test_a_plan_that_never_takes_effect_fails(self):
+        words = "run --env panda --method hipbi --mode async-sim --latency-ms 3500".split()
+        disguised = {"mode": "async-sim", "plans": 1, "steps": 258, "dt_s": 0.01}
+        self.assertEqual(len(examples.check_run(words, disguised)), 1)
+        acting = dict(disguised, steps=400)
+        self.assertEqual(examples.check_run(words, acting), [])
+        self.assertEqual(len(examples.check_run(words, dict(acting, plans=0))), 1)
+        self.assertEqual(examples.check_run(["run"], {"steps": 500, "dt_s": 0.05}), [])  # a fixed blend
+
+
+if __name__ == "__main__":
+    unittest.main()
