@@ -7,7 +7,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "experiments/build_info.h"
 #include "experiments/output_files.h"
+#include "experiments/provenance.h"
 #include "experiments/solve_json.h"
 
 namespace hipbot::experiments {
@@ -226,6 +228,8 @@ RunOutcome run_episode(const RunSpec& spec) {
   if (!spec.trajectory_csv.empty()) {
     trajectory.emplace(spec.trajectory_csv, "trajectory");
     trajectory->stream().precision(10);
+    // What made it, as a results folder records it; readers skip '#' lines.
+    trajectory->stream() << "# hipbot " << build_commit() << ": " << command_line() << '\n';
     setup.trajectory = &trajectory->stream();
     setup.episode.record_trajectory = true;
   }

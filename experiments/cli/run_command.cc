@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/build_info.h"
 #include "experiments/config_tree.h"
 #include "experiments/plugin_list.h"
 #include "experiments/run_spec.h"
@@ -102,7 +103,9 @@ int run(const RunOptions& o) {
       std::cerr << warning << '\n';
     }
     if (o.json) {
-      std::cout << outcome.row.dump() << '\n';
+      nlohmann::json row = outcome.row;
+      row["commit"] = experiments::build_commit();  // what made it, as an experiment's rows say
+      std::cout << row.dump() << '\n';
     } else {
       experiments::print_outcome(spec, outcome, std::cout);
     }
