@@ -94,6 +94,32 @@ class Sweep:
         return label
 
 
+# The length unit of each world's section (`hipbot worlds`), for axis labels.
+LENGTH_UNIT = {"box": "px", "maze": "px", "panda": "m", "mema": "m"}
+UNIT_OF_KEY = {"obstacle_speed": "{L}/s", "obstacle_accel": "{L}/s^2", "height": "{L}", "width": "{L}",
+               "obstacle_radius": "{L}", "horizon": "steps", "obstacles": "count", "replan_every": "steps"}
+
+
+def unit_of(key):
+    """The unit of a grid key ('maze.obstacle_speed' -> 'px/s'), '' when it has none."""
+    parts = key.split(".")
+    template = UNIT_OF_KEY.get(parts[-1], "")
+    return template.replace("{L}", LENGTH_UNIT.get(parts[0], "length unit"))
+
+
+def axis_label(key):
+    unit = unit_of(key)
+    return f"{key} [{unit}]" if unit else key
+
+
+def facet_text(sweep, row, keys):
+    parts = []
+    for k in keys:
+        unit = unit_of(k)
+        parts.append(f"{k}={sweep.value(row, k)}" + (f" {unit}" if unit and unit != "count" else ""))
+    return ", ".join(parts) or "all"
+
+
 def share(rows, metric):
     n = len(rows)
     k = sum(1 for r in rows if r["metrics"][metric])
@@ -137,7 +163,7 @@ def stress(sweep, out):
     facet_keys = keys[:-1]                 # the others, one row of panels per combination
     facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     for row in sweep.rows:
-        facet = ", ".join(f"{k}={sweep.value(row, k)}" for k in facet_keys) or "all"
+        facet = facet_text(sweep, row, facet_keys)
         facets[facet][sweep.setup(row)][sweep.value(row, x_key)].append(row)
     metrics = [("reached", "reached the goal"), ("safe", "safe (no collision)"),
                ("success", "collision-free success")]
@@ -145,7 +171,7 @@ def stress(sweep, out):
     for r, (facet, groups) in enumerate(sorted(facets.items())):
         for c, (metric, name) in enumerate(metrics):
             plot_lines(axes[r][c], groups, metric, f"{name} — {facet}")
-            axes[r][c].set_xlabel(x_key)
+            axes[r][c].set_xlabel(axis_label(x_key))
             axes[r][c].set_ylabel("% of episodes")
     axes[0][0].legend(fontsize=7)
     fig.suptitle(f"{sweep.config.get('name')}: {len(sweep.rows)} episodes")
@@ -171,7 +197,7 @@ def bars(sweep, out):
     x_key, facet_keys = keys[-1], keys[:-1]
     facets = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     for row in sweep.rows:
-        facet = ", ".join(f"{k}={sweep.value(row, k)}" for k in facet_keys) or "all"
+        facet = facet_text(sweep, row, facet_keys)
         facets[facet][short_setup(sweep.setup(row))][sweep.value(row, x_key)].append(row)
     metrics = [("success", "SUC (collision-free success)"), ("safe", "SAFE (no collision)")]
     fig, axes = plt.subplots(len(facets), 2, figsize=(14, 3.8 * len(facets)), squeeze=False)
@@ -190,7 +216,7 @@ def bars(sweep, out):
                        label=f"{setup} (n={'/'.join(map(str, counts))})")
             ax.set_xticks(range(len(xs)))
             ax.set_xticklabels([str(x) for x in xs])
-            ax.set_xlabel(x_key)
+            ax.set_xlabel(axis_label(x_key))
             ax.set_ylabel("% of episodes")
             ax.set_ylim(0, 105)
             ax.set_title(f"{name} — {facet}")
