@@ -3,8 +3,8 @@
 # commits touch the code), one from HEAD is current, one from a commit not in the history is of
 # unknown origin, a PNG without a sidecar is unrecorded; it always exits 0.
 set -uo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-cd "$root"
+# Usage: check_reports_test.sh SOURCE_DIR (ctest passes the project's folder).
+cd "${1:?the project's source folder}"
 if ! git rev-parse --git-dir >/dev/null 2>&1 || [ "$(git rev-parse --is-shallow-repository)" = true ]; then
   echo "SKIP: needs the full git history"; exit 0
 fi
