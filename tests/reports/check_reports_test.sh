@@ -4,7 +4,7 @@
 # unknown origin, a PNG without a sidecar is unrecorded; it always exits 0.
 set -uo pipefail
 # Usage: check_reports_test.sh SOURCE_DIR (ctest passes the project's folder).
-cd "${1:?the project's source folder}"
+cd "${1:?usage: check_reports_test.sh SOURCE_DIR}"
 if ! git rev-parse --git-dir >/dev/null 2>&1 || [ "$(git rev-parse --is-shallow-repository)" = true ]; then
   echo "SKIP: needs the full git history"; exit 0
 fi
