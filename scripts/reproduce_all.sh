@@ -95,6 +95,11 @@ experiment() {
   echo "   $name: $(tail -1 "$log")"
 }
 
+# A figure of papers/hipbot/figures/ drawn by plot_sweep.py from an experiment's folder.
+sweep_figure() {  # KIND EXPERIMENT FIGURE
+  "$py" scripts/plot_sweep.py "$1" "$results/$2" --out "$figures/$3.png" >/dev/null
+}
+
 step_start=0
 begin() { step_start=$SECONDS; echo "== $1"; }
 finish() { echo "   $1: $((SECONDS - step_start)) s"; }
@@ -114,7 +119,7 @@ if wanted solver_ablation; then
   experiment solver_ablation
   "$py" scripts/report_page.py "$pages/solver_ablation.md" --title "Solver ablation (experiments/configs/solver_ablation.yaml)" \
       --section "Every solver that takes the unbalanced problem, HiPBI and the black box" "$results/solver_ablation" >/dev/null
-  "$py" scripts/plot_sweep.py rates "$results/solver_ablation" --out "$figures/planning_rates.png" >/dev/null
+  sweep_figure rates solver_ablation planning_rates
   finish solver_ablation
 fi
 
@@ -123,8 +128,8 @@ if wanted panda; then
   experiment panda_obstacles
   "$py" scripts/report_page.py "$pages/panda_obstacles.md" --title "Panda box-to-box experiment (experiments/configs/panda_obstacles.yaml)" \
       --section "1-5 static or moving sphere obstacles" "$results/panda_obstacles" >/dev/null
-  "$py" scripts/plot_sweep.py bars "$results/panda_obstacles" --out "$figures/panda_obstacles.png" >/dev/null
-  "$py" scripts/plot_sweep.py rates "$results/panda_obstacles" --out "$figures/panda_rates.png" >/dev/null
+  sweep_figure bars panda_obstacles panda_obstacles
+  sweep_figure rates panda_obstacles panda_rates
   finish panda
 fi
 
@@ -148,14 +153,14 @@ fi
 if wanted horizon_ablation; then
   begin "Horizon ablation (figures/horizon_ablation.png)"
   experiment horizon_ablation
-  "$py" scripts/plot_sweep.py horizon "$results/horizon_ablation" --out "$figures/horizon_ablation.png" >/dev/null
+  sweep_figure horizon horizon_ablation horizon_ablation
   finish horizon_ablation
 fi
 
 if wanted reach_ablation; then
   begin "Reach ablation (figures/reach_ablation.png)"
   experiment reach_ablation
-  "$py" scripts/plot_sweep.py reach "$results/reach_ablation" --out "$figures/reach_ablation.png" >/dev/null
+  sweep_figure reach reach_ablation reach_ablation
   finish reach_ablation
 fi
 
@@ -163,8 +168,8 @@ if wanted stress; then
   begin "Stress sweeps (figures/stress_methods.png, figures/stress_hipbot.png)"
   experiment stress_methods
   experiment stress_hipbot
-  "$py" scripts/plot_sweep.py stress "$results/stress_methods" --out "$figures/stress_methods.png" >/dev/null
-  "$py" scripts/plot_sweep.py stress "$results/stress_hipbot" --out "$figures/stress_hipbot.png" >/dev/null
+  sweep_figure stress stress_methods stress_methods
+  sweep_figure stress stress_hipbot stress_hipbot
   finish stress
 fi
 
