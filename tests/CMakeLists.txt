@@ -185,6 +185,14 @@ add_test(NAME readme_examples_checker COMMAND /usr/bin/python3 ${CMAKE_CURRENT_S
 add_test(NAME check_reports_verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_reports_test.sh
                                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(check_reports_verdicts PROPERTIES PASS_REGULAR_EXPRESSION "PASS|SKIP")
+# reproduce_all.sh refuses a step or an option it does not know before building or running anything.
+add_test(NAME reproduce_all_refuses_unknown_step
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/reproduce_all.sh --quick --only tables,nosuch)
+set_tests_properties(reproduce_all_refuses_unknown_step PROPERTIES
+  PASS_REGULAR_EXPRESSION "--only: unknown step 'nosuch' \\(known: tables solver_ablation")
+add_test(NAME reproduce_all_refuses_unknown_option COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/reproduce_all.sh --fast)
+set_tests_properties(reproduce_all_refuses_unknown_option PROPERTIES
+  PASS_REGULAR_EXPRESSION "reproduce_all.sh: unknown option '--fast'")
 
 # Plugins (experiments/plugin_loader.h): test plugins built here with the installed helper
 # (cmake/HipbotPlugin.cmake), loaded by the loader's test and by the stock tool. The working one
