@@ -1,7 +1,18 @@
 #!/usr/bin/python3
-"""Draws a planar episode written by `hipbot run --trajectory FILE.csv` as a PNG like the paper's
-Fig. 2: obstacles (where they started, and where they ended for moving ones), the path, start and
-goal. Run with /usr/bin/python3 (Debian's matplotlib)."""
+"""Draws an episode written by `hipbot run --trajectory FILE.csv` as a PNG, with its scene. Run
+with /usr/bin/python3 (Debian's matplotlib). The world is told by the CSV's columns:
+
+  box / maze  like the paper's Fig. 2: obstacles (where they started, and where they ended for
+              moving ones), the path, start and goal
+  panda       a top view (x-y) and a side view (x-z): the boxes' walls, the sphere obstacles where
+              they started (and ended, and their paths when they move), the TCP's path, start and
+              target with the goal tolerance
+  mema        a front view (y-z) of both arms' TCP paths, their reference circles and the obstacle's
+              travel, and both tracking errors over time against the tolerance, collision steps
+              marked
+
+Every length is in the world's unit (px for the planar worlds, m for the manipulators); the scene
+comes from the CSV's comment lines."""
 import argparse
 import csv
 
@@ -15,55 +26,156 @@ from provenance import csv_commit, save_figure  # noqa: E402
 
 
 def read(path):
-    world = {"obstacles": []}
-    rows = []
+    """The scene (the comment lines, by their first word) and the rows of the CSV."""
+    scene = {}
     with open(path) as f:
-        lines = [line for line in f]
+        lines = list(f)
     for line in lines:
-        if not line.startswith("#"):
+        if not line.startswith("# ") or line.startswith("# hipbot "):
             continue
-        words = line[1:].split()
-        if words[0] in ("start", "goal"):
-            world[words[0]] = (float(words[1]), float(words[2]))
-        elif words[0] == "robot_radius":
-            world["robot_radius"] = float(words[1])
-        elif words[0] == "obstacle":
-            world["obstacles"].append((words[1], [float(w) for w in words[2:]]))
-    for row in csv.DictReader(line for line in lines if not line.startswith("#")):
-        centres = [tuple(map(float, c.split())) for c in row["obstacles"].split(";") if c]
-        rows.append((float(row["x"]), float(row["y"]), centres))
-    return world, rows
+        key, *values = line[2:].split()
+        scene.setdefault(key, []).append(values)
+    rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
+    if not rows:
+        raise SystemExit(f"{path}: no trajectory rows")
+    return scene, rows
 
 
-def draw_obstacles(ax, world, centres, **style):
-    for (shape, size), (cx, cy) in zip(world["obstacles"], centres):
-        if shape == "circle":
-            ax.add_patch(Circle((cx, cy), size[0], **style))
-        else:
-            ax.add_patch(Rectangle((cx - size[0] / 2, cy - size[1] / 2), size[0], size[1], **style))
+def numbers(values):
+    return [float(v) for v in values]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("csv")
-    parser.add_argument("--out", default=None, help="PNG path (default: the CSV's name .png)")
-    parser.add_argument("--title", default="")
-    args = parser.parse_args()
-    world, rows = read(args.csv)
+def scalar(scene, key):
+    return float(scene[key][0][0])
+
+
+def centres(row):
+    """The obstacles column: points separated by ';', coordinates by spaces."""
+    return [tuple(map(float, c.split())) for c in row["obstacles"].split(";") if c.strip()]
+
+
+def draw_planar(rows, scene, title):
+    shapes = scene.get("obstacle", [])
+    start, end = centres(rows[0]), centres(rows[-1])
+
+    def draw_obstacles(ax, where, **style):
+        for (shape, *size), (cx, cy) in zip(shapes, where):
+            size = numbers(size)
+            if shape == "circle":
+                ax.add_patch(Circle((cx, cy), size[0], **style))
+            else:
+                ax.add_patch(Rectangle((cx - size[0] / 2, cy - size[1] / 2), size[0], size[1], **style))
+
     fig, ax = plt.subplots(figsize=(5, 5))
-    draw_obstacles(ax, world, rows[0][2], color="0.35")
-    if rows[-1][2] != rows[0][2]:
-        draw_obstacles(ax, world, rows[-1][2], color="0.35", alpha=0.3)
-    ax.plot([r[0] for r in rows], [r[1] for r in rows], "-", color="tab:blue", lw=1.5, label="robot")
-    ax.add_patch(Circle(world["start"], world["robot_radius"], color="tab:red", label="start"))
-    ax.add_patch(Circle(world["goal"], world["robot_radius"], color="tab:green", label="goal"))
+    draw_obstacles(ax, start, color="0.35")
+    if end != start:
+        draw_obstacles(ax, end, color="0.35", alpha=0.3)
+    ax.plot([float(r["x"]) for r in rows], [float(r["y"]) for r in rows], "-", color="tab:blue", lw=1.5, label="robot")
+    radius = scalar(scene, "robot_radius")
+    ax.add_patch(Circle(numbers(scene["start"][0]), radius, color="tab:red", label="start"))
+    ax.add_patch(Circle(numbers(scene["goal"][0]), radius, color="tab:green", label="goal"))
     ax.set_xlim(0, 500)
     ax.set_ylim(0, 500)
     ax.set_aspect("equal")
     ax.set_xlabel("x [px]")
     ax.set_ylabel("y [px]")
-    ax.set_title(args.title)
+    ax.set_title(title)
     ax.legend(loc="upper right", fontsize=8)
+    return fig
+
+
+def draw_panda(rows, scene, title):
+    tcp = [(float(r["tcp_x"]), float(r["tcp_y"]), float(r["tcp_z"])) for r in rows]
+    tracks = list(zip(*[centres(r) for r in rows]))  # one sequence of centres per obstacle
+    radii = [float(values[1]) for values in scene.get("obstacle", [])]
+    walls = [numbers(values) for values in scene.get("wall", [])]
+    start, target = numbers(scene["start"][0]), numbers(scene["target"][0])
+    tolerance = scalar(scene, "goal_tolerance")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5))
+    for ax, (a, b), names in zip(axes, [(0, 1), (0, 2)], [("x", "y"), ("x", "z")]):
+        for wall in walls:
+            ax.add_patch(Rectangle((wall[a], wall[b]), wall[3 + a] - wall[a], wall[3 + b] - wall[b],
+                                   color="0.45", lw=0))
+        for track, radius in zip(tracks, radii):
+            ax.add_patch(Circle((track[0][a], track[0][b]), radius, color="tab:orange", alpha=0.8))
+            if track[-1] != track[0]:
+                ax.plot([c[a] for c in track], [c[b] for c in track], ":", color="tab:orange", lw=1)
+                ax.add_patch(Circle((track[-1][a], track[-1][b]), radius, color="tab:orange", alpha=0.3))
+        ax.plot([p[a] for p in tcp], [p[b] for p in tcp], "-", color="tab:blue", lw=1.5, label="TCP")
+        ax.plot(start[a], start[b], "o", color="tab:red", label="start")
+        ax.add_patch(Circle((target[a], target[b]), tolerance, fill=False, color="tab:green"))
+        ax.plot(target[a], target[b], "x", color="tab:green", label=f"target (tolerance {tolerance:g} m)")
+        ax.set_aspect("equal")
+        ax.autoscale_view()
+        ax.set_xlabel(f"{names[0]} [m]")
+        ax.set_ylabel(f"{names[1]} [m]")
+        ax.grid(alpha=0.3)
+    if axes[1].get_ylim()[0] > -0.02:
+        axes[1].set_ylim(bottom=-0.02)  # the floor in view
+    axes[0].set_title("top view (boxes' walls, obstacles: start solid, end faded)")
+    axes[1].set_title("side view")
+    axes[0].legend(loc="best", fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def draw_mema(rows, scene, title):
+    def series(key):
+        return [float(r[key]) for r in rows]
+
+    time = series("time")
+    fig, (front, errors) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw={"width_ratios": [1, 1.3]})
+    for side, colour in (("left", "tab:blue"), ("right", "tab:purple")):
+        front.plot(series(f"reference_{side}_y"), series(f"reference_{side}_z"), "--", color=colour, lw=1,
+                   label=f"{side} reference")
+        front.plot(series(f"tcp_{side}_y"), series(f"tcp_{side}_z"), "-", color=colour, lw=1.2, alpha=0.8,
+                   label=f"{side} TCP")
+        errors.plot(time, [100 * e for e in series(f"tracking_error_{side}")], color=colour, label=f"{side} arm")
+    radius = float(scene["obstacle"][0][1])
+    oy, oz = series("obstacle_y"), series("obstacle_z")
+    front.plot([oy[0]] * 2, [min(oz), max(oz)], ":", color="tab:orange", lw=1, label="obstacle's travel")
+    front.add_patch(Circle((oy[0], oz[0]), radius, color="tab:orange", alpha=0.6))
+    front.set_aspect("equal")
+    front.autoscale_view()
+    front.set_xlabel("y [m] (left arm at +y)")
+    front.set_ylabel("z [m]")
+    front.set_title("front view: TCPs and their references")
+    front.grid(alpha=0.3)
+    front.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, fontsize=7)
+    tolerance = scalar(scene, "tracking_tolerance")
+    errors.axhline(100 * tolerance, color="tab:green", lw=1, ls="--", label=f"tolerance (mean) {100 * tolerance:g} cm")
+    hits = [t for t, c in zip(time, series("collision")) if c > 0]
+    errors.plot(hits, [0.0] * len(hits), "|", color="tab:red", markersize=10, label="collision steps")
+    errors.set_xlabel("time [s]")
+    errors.set_ylabel("tracking error [cm]")
+    errors.set_title("tracking error")
+    errors.grid(alpha=0.3)
+    errors.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def draw(rows, scene, title):
+    columns = rows[0].keys()
+    if "tcp_left_x" in columns:
+        return draw_mema(rows, scene, title)
+    if "tcp_x" in columns:
+        return draw_panda(rows, scene, title)
+    if "x" in columns:
+        return draw_planar(rows, scene, title)
+    raise SystemExit(f"unknown trajectory columns: {', '.join(columns)}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("csv")
+    parser.add_argument("--out", default=None, help="PNG path (default: the CSV's name .png)")
+    parser.add_argument("--title", default="")
+    args = parser.parse_args()
+    scene, rows = read(args.csv)
+    fig = draw(rows, scene, args.title)
     out = args.out or args.csv.rsplit(".", 1)[0] + ".png"
     commit = csv_commit(args.csv)
     save_figure(fig, out, [args.csv], {commit} if commit else set(), dpi=120, bbox_inches="tight")

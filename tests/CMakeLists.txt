@@ -182,6 +182,11 @@ set_tests_properties(cited_paths_exist PROPERTIES PASS_REGULAR_EXPRESSION " 0 ba
 # The reproduction tooling (scripts/reproduce_all.sh): the README example checker's parsing and
 # its "the plan never took effect" test, and check_reports.sh's verdicts on made-up sidecars.
 add_test(NAME readme_examples_checker COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reports/readme_examples_test.py)
+# Every world's trajectory CSV carries its scene, and scripts/plot_trajectory.py draws it.
+add_test(NAME trajectory_scenes_and_plots
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reports/plot_trajectory_test.py ${HIPBOT_CLI}
+                 ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(trajectory_scenes_and_plots PROPERTIES PASS_REGULAR_EXPRESSION "PASS \\(0 failures\\)")
 add_test(NAME check_reports_verdicts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reports/check_reports_test.sh
                                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(check_reports_verdicts PROPERTIES PASS_REGULAR_EXPRESSION "PASS|SKIP")

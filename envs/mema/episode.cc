@@ -44,8 +44,14 @@ class MemaPlant {
  private:
   void record(bool collision) {
     if (!options_.record_trajectory) return;
-    result_.trajectory.push_back(
-        {world_.time(), {world_.tracking_error(0), world_.tracking_error(1)}, world_.q()[0], collision});
+    const MemaScene scene = scene_of(world_);
+    result_.trajectory.push_back({world_.time(),
+                                  {world_.tracking_error(0), world_.tracking_error(1)},
+                                  world_.q()[0],
+                                  collision,
+                                  {world_.kinematics().tcp(0).position, world_.kinematics().tcp(1).position},
+                                  {scene.references[0].position, scene.references[1].position},
+                                  scene.obstacle.centre});
   }
 
   MemaWorld& world_;

@@ -19,8 +19,10 @@ namespace hipbot::envs {
 struct MemaTrajectoryPoint {
   double time;
   std::array<double, kArms> tracking_error;  // m
-  double torso;                                    // rad
+  double torso;                              // the lift's height, m
   bool collision;
+  std::array<Eigen::Vector3d, kArms> tcp, reference;  // each arm's TCP and its reference, m
+  Eigen::Vector3d obstacle_centre;
 };
 
 struct MemaEpisodeResult {

@@ -1,6 +1,8 @@
 #include "envs/mema/unit.h"
 
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "envs/mema/episode.h"
 
@@ -16,11 +18,29 @@ struct MemaUnitConfig {
   MemaExpertParams experts;
 };
 
-void write_trajectory(const MemaEpisodeResult& result, std::ostream& out) {
-  out << "time,tracking_error_left,tracking_error_right,torso,collision\n";
+const std::vector<std::string> kTrajectoryColumns{
+    "time", "tracking_error_left", "tracking_error_right", "torso", "collision",
+    "tcp_left_x", "tcp_left_y", "tcp_left_z", "reference_left_x", "reference_left_y", "reference_left_z",
+    "tcp_right_x", "tcp_right_y", "tcp_right_z", "reference_right_x", "reference_right_y", "reference_right_z",
+    "obstacle_x", "obstacle_y", "obstacle_z"};
+
+void write_trajectory(const MemaEpisodeResult& result, const MemaWorldConfig& world, std::ostream& out) {
+  // The scene, as comment lines that scripts/plot_trajectory.py reads (m, world frame).
+  out << "# obstacle sphere " << world.obstacle_radius << '\n'
+      << "# reference_radius " << world.reference_radius << '\n'
+      << "# tracking_tolerance " << world.tracking_tolerance << '\n';
+  for (size_t k = 0; k < kTrajectoryColumns.size(); ++k) out << (k ? "," : "") << kTrajectoryColumns[k];
+  out << '\n';
+  auto write = [&out](const Eigen::Vector3d& v) { out << ',' << v.x() << ',' << v.y() << ',' << v.z(); };
   for (const auto& p : result.trajectory) {
     out << p.time << ',' << p.tracking_error[0] << ',' << p.tracking_error[1] << ',' << p.torso << ','
-        << (p.collision ? 1 : 0) << '\n';
+        << (p.collision ? 1 : 0);
+    for (int arm = 0; arm < kArms; ++arm) {
+      write(p.tcp[arm]);
+      write(p.reference[arm]);
+    }
+    write(p.obstacle_centre);
+    out << '\n';
   }
 }
 
@@ -37,7 +57,7 @@ class MemaWorldUnit final : public blending::WorldUnit<MemaUnitConfig> {
     cost.horizon = setup.horizon;
     const MemaRolloutEvaluator evaluator(bank, cost);
     const MemaEpisodeResult result = run_mema_episode(world, bank, evaluator, blender, setup.episode, setup.on_plan);
-    if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
+    if (setup.trajectory != nullptr) write_trajectory(result, c.world, *setup.trajectory);
     return {result.metrics,
             {{"combination", std::string(blending::to_string(c.cost.combination))},
              {"agent_mass", std::string(blending::to_string(c.cost.agent_mass))},
@@ -114,7 +134,7 @@ std::unique_ptr<blending::World> make_mema_world_unit() {
               "sphere pairs whose surfaces are farther apart are left out, m");
   return std::make_unique<MemaWorldUnit>(
       blending::WorldInfo{"mema", "two Panda arms on a torso lift tracking antiphase circles past a moving obstacle",
-                          "m", 2, {"time", "tracking_error_left", "tracking_error_right", "torso", "collision"}},
+                          "m", 2, kTrajectoryColumns},
       std::move(s));
 }
 

@@ -15,6 +15,10 @@ class PandaPlant {
         scene_(scene_of(world)) {
     result.start_tcp = world.kinematics().tcp().position;
     result.target = world.target();
+    if (options.record_trajectory) {
+      result.boxes = world.boxes();
+      for (const auto& o : world.obstacles()) result.obstacle_radii.push_back(o.radius);
+    }
     record();
   }
 

@@ -24,6 +24,10 @@ struct PandaEpisodeResult {
   blending::EpisodeMetrics metrics;  // distances in m (d2g: the TCP's distance to the target)
   Eigen::Vector3d start_tcp = Eigen::Vector3d::Zero();
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  // The scene, for drawing: the boxes and the obstacles' radii (in the order of each point's
+  // obstacle_centres). With record_trajectory.
+  std::vector<OpenBox> boxes;
+  std::vector<double> obstacle_radii;
   std::vector<PandaTrajectoryPoint> trajectory;  // with blending::EpisodeOptions::record_trajectory
 };
 

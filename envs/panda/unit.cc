@@ -1,6 +1,9 @@
 #include "envs/panda/unit.h"
 
 #include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "envs/panda/episode.h"
 
@@ -18,15 +21,34 @@ struct PandaUnitConfig {
   PandaExpertParams experts;
 };
 
-void write_trajectory(const PandaEpisodeResult& result, std::ostream& out) {
-  out << "# target " << result.target.transpose() << '\n';
-  out << "step,q1,q2,q3,q4,q5,q6,q7,tcp_x,tcp_y,tcp_z,obstacles\n";
+const std::vector<std::string> kTrajectoryColumns{"step", "q1", "q2", "q3", "q4", "q5", "q6", "q7",
+                                                  "tcp_x", "tcp_y", "tcp_z", "obstacles"};
+
+// "x y z", for the space-separated points of the CSV.
+std::string point(const Eigen::Vector3d& p) {
+  std::ostringstream text;
+  text.precision(10);
+  text << p.x() << ' ' << p.y() << ' ' << p.z();
+  return text.str();
+}
+
+void write_trajectory(const PandaEpisodeResult& result, double goal_tolerance, std::ostream& out) {
+  // The scene, as comment lines that scripts/plot_trajectory.py reads (m, world frame).
+  out << "# start " << point(result.start_tcp) << '\n'
+      << "# target " << point(result.target) << '\n'
+      << "# goal_tolerance " << goal_tolerance << '\n';
+  for (const OpenBox& box : result.boxes) {
+    for (const AxisBox& wall : box.walls) out << "# wall " << point(wall.lower) << ' ' << point(wall.upper) << '\n';
+  }
+  for (const double radius : result.obstacle_radii) out << "# obstacle sphere " << radius << '\n';
+  for (size_t k = 0; k < kTrajectoryColumns.size(); ++k) out << (k ? "," : "") << kTrajectoryColumns[k];
+  out << '\n';
   for (const auto& p : result.trajectory) {
     out << p.step;
     for (int k = 0; k < kPandaDof; ++k) out << ',' << p.q[k];
     out << ',' << p.tcp.x() << ',' << p.tcp.y() << ',' << p.tcp.z() << ',';
     for (size_t k = 0; k < p.obstacle_centres.size(); ++k) {
-      out << (k ? ";" : "") << p.obstacle_centres[k].transpose();
+      out << (k ? ";" : "") << point(p.obstacle_centres[k]);
     }
     out << '\n';
   }
@@ -47,7 +69,7 @@ class PandaWorldUnit final : public blending::WorldUnit<PandaUnitConfig> {
     cost.horizon = setup.horizon;
     const PandaRolloutEvaluator evaluator(bank, cost);
     const PandaEpisodeResult result = run_panda_episode(world, bank, evaluator, blender, setup.episode, setup.on_plan);
-    if (setup.trajectory != nullptr) write_trajectory(result, *setup.trajectory);
+    if (setup.trajectory != nullptr) write_trajectory(result, config.goal_tolerance, *setup.trajectory);
     return {result.metrics, {{"dynamic", c.dynamic}, {"obstacles", c.world.obstacles}}};
   }
   std::vector<std::string> unused_keys_of(const PandaUnitConfig& c) const override {
@@ -98,7 +120,7 @@ std::unique_ptr<blending::World> make_panda_world_unit() {
               "sphere pairs farther apart than this (m) are left out of the collision experts");
   return std::make_unique<PandaWorldUnit>(
       blending::WorldInfo{"panda", "7-DoF Panda, box to box among sphere obstacles (static or moving)", "m", 1,
-                          {"step", "q1", "q2", "q3", "q4", "q5", "q6", "q7", "tcp_x", "tcp_y", "tcp_z", "obstacles"}},
+                          kTrajectoryColumns},
       std::move(s));
 }
 
