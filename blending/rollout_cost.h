@@ -16,9 +16,18 @@
 #include <functional>
 #include <memory>
 
+#include "blending/parameters.h"
 #include "solvers/thread_pool.h"
 
 namespace hipbot::blending {
+
+// What agent j follows in the rollout of cost-matrix entry (i, j).
+enum class RolloutPolicy {
+  kIndividual,  // expert i alone (the paper: "shoots individual experts")
+  kEmphasised,  // agent j's current blend with expert i's temperature multiplied by an emphasis
+};
+inline const NameTable<RolloutPolicy> kRolloutPolicyNames{{RolloutPolicy::kIndividual, "individual"},
+                                                          {RolloutPolicy::kEmphasised, "emphasised"}};
 
 class StepCost {
  public:

@@ -36,8 +36,12 @@ Eigen::MatrixXd MemaRolloutEvaluator::cost_matrix(const MemaWorld& world, const 
                                                   const solvers::SolveClock* clock) const {
   return runner_.cost_matrix(kMemaExperts, kArms, [&](int i, int arm) {
     Eigen::MatrixXd beta = current_beta;  // the other agent keeps its blend
-    beta.col(arm).setZero();
-    beta(i, arm) = 1.0;
+    if (params_.policy == blending::RolloutPolicy::kIndividual) {
+      beta.col(arm).setZero();
+      beta(i, arm) = 1.0;
+    } else {
+      beta(i, arm) *= params_.emphasis;
+    }
     return rollout(world, beta, clock, arm)[arm];
   });
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The HiPBOT planner's cost matrix in the MEMA world (paper eq. cost_matrix with m = 2 agents):
 // entry (i, j) is one rollout of h steps of rollout_dt in which agent j follows expert i alone
-// and the other agent keeps its blend in force, under the world's prediction model (the joint
+// (policy individual; emphasised: j's blend in force with expert i's temperature times
+// `emphasis`) and the other agent keeps its blend in force, under the world's prediction model (the joint
 // integrator, the obstacle's known bouncing motion, the references' known trajectories), scored
 // for agent j by blending/rollout_cost.h's step cost with d_t = |tcp_j - ref_j(t)| (w_g is the
 // tracking weight w_t) and clearance_j from arm_clearance (obstacle, other arm, torso, itself,
@@ -26,6 +27,8 @@ struct MemaCostParams {
   double tracking_weight = 10.0;     // w_t per m
   double collision_weight = 10.0;    // w_c
   double collision_length = 0.02;    // l, m
+  blending::RolloutPolicy policy = blending::RolloutPolicy::kIndividual;
+  double emphasis = 10.0;  // kEmphasised: the factor on expert i's temperature
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
   // per_agent: measured on seeds 0-29, see papers/hipbot/README.md (MEMA, the agents' masses).
   blending::AgentMass agent_mass = blending::AgentMass::kPerAgent;

@@ -99,6 +99,11 @@ std::unique_ptr<blending::World> make_mema_world_unit() {
       .number("cost.collision_length", [](C& c) -> double& { return c.cost.collision_length; }, positive(10.0), "l, m")
       .number("cost.rollout_dt", [](C& c) -> double& { return c.cost.rollout_dt; }, positive(1.0),
               "s per rollout step")
+      .choice("cost.policy", [](C& c) -> blending::RolloutPolicy& { return c.cost.policy; },
+              blending::kRolloutPolicyNames,
+              "individual: agent j follows expert i alone; emphasised: j's blend with expert i's temperature x emphasis")
+      .number("cost.emphasis", [](C& c) -> double& { return c.cost.emphasis; }, positive(1e6),
+              "emphasised: the factor on expert i's temperature")
       .integer<int>("cost.threads", [](C& c) -> int& { return c.cost.threads; }, 1, 256, "rollout threads")
       .number("experts.length_unit", [](C& c) -> double& { return c.experts.length_unit; }, positive(10.0),
               "m per internal unit of the task spaces (the RMP parameters below are in it)")

@@ -6,9 +6,6 @@
 
 namespace hipbot::envs {
 
-const blending::NameTable<RolloutPolicy> kRolloutPolicyNames{{RolloutPolicy::kIndividual, "individual"},
-                                                             {RolloutPolicy::kEmphasised, "emphasised"}};
-
 PlanningState snapshot(const PlanarWorld& world) {
   return PlanningState{world.state().q, world.state().qdot, world.goal(), world.obstacles()};
 }
@@ -52,7 +49,7 @@ Eigen::MatrixXd PlanarRolloutEvaluator::cost_matrix(const PlanningState& state,
                                                     const solvers::SolveClock* clock) const {
   const double r = world_.robot_radius;
   return runner_.cost_matrix(experts(state), 1, [&](int i, int) {
-    if (params_.policy == RolloutPolicy::kIndividual) {
+    if (params_.policy == blending::RolloutPolicy::kIndividual) {
       return rollout_cost(state, clock, [&](const Vec2& q, const Vec2& qdot,
                                             const std::vector<PlanarObstacle>& obstacles) {
         return bank_.expert_action(i, q, qdot, state.goal, obstacles, r);

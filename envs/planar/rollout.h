@@ -21,19 +21,13 @@
 
 namespace hipbot::envs {
 
-enum class RolloutPolicy {
-  kIndividual,  // follow expert i alone (the paper: "shoots individual experts")
-  kEmphasised,  // the current blend with expert i's temperature multiplied by `emphasis`
-};
-extern const blending::NameTable<RolloutPolicy> kRolloutPolicyNames;
-
 struct RolloutCostParams {
   int horizon = 10;          // h, steps of the world's dt
   double goal_weight = 1.0;  // w_g, per px
   double collision_weight = 100.0;  // w_c
   double collision_length = 20.0;   // l, px
-  RolloutPolicy policy = RolloutPolicy::kIndividual;
-  double emphasis = 10.0;
+  blending::RolloutPolicy policy = blending::RolloutPolicy::kIndividual;
+  double emphasis = 10.0;  // kEmphasised: the factor on expert i's temperature
   int threads = 1;  // rollouts of different experts run on this many threads
 };
 

@@ -69,7 +69,7 @@ void add_planar_keys(Schema<C>& s, PlanarUnitConfig& (*p)(C&)) {
               non_negative(1e6), "w_c")
       .number("cost.collision_length", [p](C& c) -> double& { return p(c).cost.collision_length; }, positive(1e6),
               "l, px")
-      .choice("cost.policy", [p](C& c) -> RolloutPolicy& { return p(c).cost.policy; }, kRolloutPolicyNames,
+      .choice("cost.policy", [p](C& c) -> blending::RolloutPolicy& { return p(c).cost.policy; }, blending::kRolloutPolicyNames,
               "individual: expert i alone; emphasised: the blend with expert i's temperature x emphasis")
       .number("cost.emphasis", [p](C& c) -> double& { return p(c).cost.emphasis; }, positive(1e6),
               "emphasised: the factor on expert i's temperature")

@@ -136,6 +136,8 @@ mema:                               # world: two Panda arms on a torso lift trac
     collision_weight: 10.0          # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step; (0, 1]
+    policy: individual              # individual: agent j follows expert i alone; emphasised: j's blend with expert i's temperature x emphasis; individual | emphasised
+    emphasis: 10.0                  # emphasised: the factor on expert i's temperature; (0, 1e+06]
     threads: 1                      # rollout threads; [1, 256]
   experts:
     length_unit: 0.1                # m per internal unit of the task spaces (the RMP parameters below are in it); (0, 10]

@@ -280,6 +280,37 @@ TEST(Mema, ThreadedRolloutsGiveTheSameCostMatrix) {
   EXPECT_EQ(threaded.cost_matrix(world, current, &expired).size(), 0);
 }
 
+TEST(Mema, EmphasisedRolloutsFollowTheBlendInForce) {
+  const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 5);
+  const MemaExpertBank bank;
+  Eigen::MatrixXd current = Eigen::MatrixXd::Ones(kMemaExperts, 2);
+  current(static_cast<int>(MemaExpert::kTracking), 0) = 4.0;
+  current(static_cast<int>(MemaExpert::kPosture), 1) = 0.3;
+  MemaCostParams neutral;
+  neutral.policy = RolloutPolicy::kEmphasised;
+  neutral.emphasis = 1.0;
+  // Emphasis 1: every entry is the blend in force, scored for its agent; the two agents' costs
+  // of that one rollout add up to its blended cost.
+  const MemaRolloutEvaluator same_blend(bank, neutral);
+  const Eigen::MatrixXd C = same_blend.cost_matrix(world, current);
+  ASSERT_EQ(C.rows(), kMemaExperts);
+  const double both = same_blend.blended_cost(world, current);
+  for (int i = 0; i < kMemaExperts; ++i) {
+    EXPECT_EQ(C(i, 0), C(0, 0)) << i;
+    EXPECT_EQ(C(i, 1), C(0, 1)) << i;
+  }
+  EXPECT_DOUBLE_EQ(C(0, 0) + C(0, 1), both);
+  // Emphasis 10 tells the experts apart, and differently from following each expert alone.
+  MemaCostParams emphasised = neutral;
+  emphasised.emphasis = 10.0;
+  const Eigen::MatrixXd E = MemaRolloutEvaluator(bank, emphasised).cost_matrix(world, current);
+  const Eigen::MatrixXd I = MemaRolloutEvaluator(bank, {}).cost_matrix(world, current);
+  EXPECT_GT(E.col(0).maxCoeff() - E.col(0).minCoeff(), 0.0);
+  EXPECT_GT((E - I).cwiseAbs().maxCoeff(), 1e-6);
+  // Emphasising tracking keeps the hand on course better than emphasising the damper.
+  EXPECT_LT(E(static_cast<int>(MemaExpert::kTracking), 1), E(static_cast<int>(MemaExpert::kDamper), 1));
+}
+
 TEST(Mema, AnEpisodeReportsBothAgentsTrackingErrors) {
   envs::MemaWorldConfig config;
   config.max_steps = 60;
