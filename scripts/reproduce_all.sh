@@ -3,7 +3,7 @@
 # `hipbot run` example of README.md and checks it shows what README says, and reruns the
 # benchmarks that BENCHMARKS.md quotes; prints the time of each step.
 #
-#   bash scripts/reproduce_all.sh                 # everything, about 70 min on 2 cores
+#   bash scripts/reproduce_all.sh                 # everything, about 100 min on 2 cores
 #   bash scripts/reproduce_all.sh --quick         # the same path on one seed per cell, < 5 min
 #   bash scripts/reproduce_all.sh --only mema,readme_examples   # some steps (names: --list)
 #
@@ -35,8 +35,8 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-steps=(tables solver_ablation panda mema horizon_ablation reach_ablation stress calibration
-       readme_examples benchmarks)
+steps=(tables solver_ablation panda mema mema_solver_ablation trajectories horizon_ablation reach_ablation
+       stress calibration readme_examples benchmarks)
 if [ "$only" = "__list__" ]; then printf '%s\n' "${steps[@]}"; exit 0; fi
 if [ -n "$only" ]; then
   for step in ${only//,/ }; do
@@ -134,20 +134,41 @@ if wanted panda; then
 fi
 
 if wanted mema; then
-  begin "MEMA (mema.md, figures/mema_tracking.png)"
+  begin "MEMA (mema.md)"
   experiment mema_report
   experiment mema
   "$py" scripts/report_page.py "$pages/mema.md" --title "MEMA experiments" \
       --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
       --section "Held-out comparison at the defaults (experiments/configs/mema_report.yaml: a plan every step)" "$results/mema_report" \
       --section "Ablations on the tuning seeds (experiments/configs/mema.yaml: a plan every 5 steps)" "$results/mema" >/dev/null
-  mkdir -p "$results/mema_tracking"
-  for method in rmpflow hipbot; do
-    "$hipbot" run --env mema --method "$method" --seed 100 --trajectory "$results/mema_tracking/$method.csv" >/dev/null
-  done
-  "$py" scripts/plot_tracking.py "RMPflow=$results/mema_tracking/rmpflow.csv" "HiPBOT h = 10=$results/mema_tracking/hipbot.csv" \
-      --title "MEMA, seed 100 (held out), the defaults: tracking error per agent" --out "$figures/mema_tracking.png" >/dev/null
   finish mema
+fi
+
+if wanted mema_solver_ablation; then
+  begin "MEMA solver ablation (mema_solver_ablation.md)"
+  experiment mema_solver_ablation
+  "$py" scripts/report_page.py "$pages/mema_solver_ablation.md" --title "MEMA solver ablation in closed loop" \
+      --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
+      --section "Every UOT backend under HiPBOT, HiPBI and the black box (experiments/configs/mema_solver_ablation.yaml: h = 10, a plan every 5 steps)" \
+      "$results/mema_solver_ablation" >/dev/null
+  finish mema_solver_ablation
+fi
+
+if wanted trajectories; then
+  begin "Trajectories with their scenes (figures/panda_trajectory.png, figures/mema_trajectory.png, figures/mema_tracking.png)"
+  traj="$results/trajectories"
+  mkdir -p "$traj"
+  "$hipbot" run --env panda --obstacles 3 --dynamic --method hipbot --seed 3 --trajectory "$traj/panda_hipbot.csv" >/dev/null
+  "$py" scripts/plot_trajectory.py "$traj/panda_hipbot.csv" --out "$figures/panda_trajectory.png" \
+      --title "Panda, 3 moving obstacles, seed 3: HiPBOT h = 10" >/dev/null
+  for method in rmpflow hipbot; do
+    "$hipbot" run --env mema --method "$method" --seed 100 --trajectory "$traj/mema_$method.csv" >/dev/null
+  done
+  "$py" scripts/plot_trajectory.py "$traj/mema_hipbot.csv" --out "$figures/mema_trajectory.png" \
+      --title "MEMA, seed 100 (held out), the defaults: HiPBOT h = 10" >/dev/null
+  "$py" scripts/plot_tracking.py "RMPflow=$traj/mema_rmpflow.csv" "HiPBOT h = 10=$traj/mema_hipbot.csv" \
+      --title "MEMA, seed 100 (held out), the defaults: tracking error per agent" --out "$figures/mema_tracking.png" >/dev/null
+  finish trajectories
 fi
 
 if wanted horizon_ablation; then
