@@ -2,7 +2,7 @@
 """Compares two results.jsonl files episode by episode (scripts/compare_commits.sh).
 
 Episodes are matched by the metrics fields that name a cell (world, method, seed, mode, horizon,
-solver, obstacle count, dynamic, agents' combination), which both layouts of the run config
+solver, obstacle count, dynamic, agents' combination and column mass), which both layouts of the run config
 write, so rows match whatever the keys of their params were. Every field present in both rows is
 compared except the timings; fields only one side writes are listed, not compared."""
 import os
@@ -15,7 +15,7 @@ TIMINGS = {"latency_mean_ms", "latency_p95_ms", "planning_hz"}
 
 def cell(m):
     return (m["env"], m["method"], m["seed"], m.get("mode"), m.get("horizon"), m.get("solver"),
-            m.get("obstacles"), bool(m.get("dynamic")), m.get("combination"))
+            m.get("obstacles"), bool(m.get("dynamic")), m.get("combination"), m.get("agent_mass"))
 
 
 def load(path):

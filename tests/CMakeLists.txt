@@ -182,6 +182,10 @@ set_tests_properties(cited_paths_exist PROPERTIES PASS_REGULAR_EXPRESSION " 0 ba
 # The reproduction tooling (scripts/reproduce_all.sh): the README example checker's parsing and
 # its "the plan never took effect" test, and check_reports.sh's verdicts on made-up sidecars.
 add_test(NAME readme_examples_checker COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reports/readme_examples_test.py)
+# compare_rows.py (compare_commits.sh, the Slurm test) matches episodes by every cell field.
+add_test(NAME compare_rows_cells COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reports/compare_rows_test.py
+                                         ${PROJECT_SOURCE_DIR}/scripts)
+set_tests_properties(compare_rows_cells PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 # Every world's trajectory CSV carries its scene, and scripts/plot_trajectory.py draws it.
 add_test(NAME trajectory_scenes_and_plots
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reports/plot_trajectory_test.py ${HIPBOT_CLI}
