@@ -147,10 +147,13 @@ fi
 if wanted mema_solver_ablation; then
   begin "MEMA solver ablation (mema_solver_ablation.md)"
   experiment mema_solver_ablation
+  experiment mema_heldout_planners
   "$py" scripts/report_page.py "$pages/mema_solver_ablation.md" --title "MEMA solver ablation in closed loop" \
       --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
-      --section "Every UOT backend under HiPBOT, HiPBI and the black box (experiments/configs/mema_solver_ablation.yaml: h = 10, a plan every 5 steps)" \
-      "$results/mema_solver_ablation" >/dev/null
+      --section "Every UOT backend under HiPBOT, HiPBI and the black box, tuning seeds 0-29 (experiments/configs/mema_solver_ablation.yaml: h = 10, a plan every 5 steps)" \
+      "$results/mema_solver_ablation" \
+      --section "RMPflow, HiPBOT and HiPBI on the held-out seeds 100-129 (experiments/configs/mema_heldout_planners.yaml: the same settings)" \
+      "$results/mema_heldout_planners" >/dev/null
   finish mema_solver_ablation
 fi
 
@@ -158,11 +161,13 @@ if wanted trajectories; then
   begin "Trajectories with their scenes (figures/panda_trajectory.png, figures/mema_trajectory.png, figures/mema_tracking.png)"
   traj="$results/trajectories"
   mkdir -p "$traj"
+  mema_length=()  # --quick: 2 s of MEMA's 10 (the every-step plans of HiPBOT take ~40 s for all 10)
+  [ "$quick" = 1 ] && mema_length=(--set mema.max_steps=200)
   "$hipbot" run --env panda --obstacles 3 --dynamic --method hipbot --seed 3 --trajectory "$traj/panda_hipbot.csv" >/dev/null
   "$py" scripts/plot_trajectory.py "$traj/panda_hipbot.csv" --out "$figures/panda_trajectory.png" \
       --title "Panda, 3 moving obstacles, seed 3: HiPBOT h = 10" >/dev/null
   for method in rmpflow hipbot; do
-    "$hipbot" run --env mema --method "$method" --seed 100 --trajectory "$traj/mema_$method.csv" >/dev/null
+    "$hipbot" run --env mema --method "$method" --seed 100 "${mema_length[@]}" --trajectory "$traj/mema_$method.csv" >/dev/null
   done
   "$py" scripts/plot_trajectory.py "$traj/mema_hipbot.csv" --out "$figures/mema_trajectory.png" \
       --title "MEMA, seed 100 (held out), the defaults: HiPBOT h = 10" >/dev/null
