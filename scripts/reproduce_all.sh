@@ -4,7 +4,7 @@
 # benchmarks that BENCHMARKS.md quotes; prints the time of each step.
 #
 #   bash scripts/reproduce_all.sh                 # everything, about 100 min on 2 cores
-#   bash scripts/reproduce_all.sh --quick         # the same path on one seed per cell, < 5 min
+#   bash scripts/reproduce_all.sh --quick         # the same path on one seed per cell (MEMA: 2 s), < 5 min
 #   bash scripts/reproduce_all.sh --only mema,readme_examples   # some steps (names: --list)
 #
 # Full runs write the tables to papers/hipbot/, the figures to papers/hipbot/figures/ (each with
@@ -63,7 +63,8 @@ figures="$pages/figures"
 configs="$out/configs"
 mkdir -p "$figures" "$results" "$configs"
 
-# The experiment file a step runs: the shipped one, or in --quick a copy on each cell's first seed.
+# The experiment file a step runs: the shipped one, or in --quick a copy on each cell's first seed
+# (and MEMA episodes of 200 steps).
 config_of() {
   local name="$1" source="experiments/configs/$1.yaml"
   if [ "$quick" = 0 ]; then echo "$source"; return; fi
@@ -73,6 +74,9 @@ with open(sys.argv[1]) as f:
     text = f.read()
 config = yaml.safe_load(text)
 config["seeds"]["count"] = 1
+base = config.setdefault("base", {})
+if base.get("env") == "mema":  # 2 s of MEMA's 10: a HiPBOT episode planning every step takes ~40 s
+    base.setdefault("mema", {})["max_steps"] = 200
 with open(sys.argv[2], "w") as f:
     f.write(f"# {sys.argv[1]} on one seed per cell (scripts/reproduce_all.sh --quick)\n")
     yaml.safe_dump(config, f, sort_keys=False)
@@ -161,7 +165,7 @@ if wanted trajectories; then
   begin "Trajectories with their scenes (figures/panda_trajectory.png, figures/mema_trajectory.png, figures/mema_tracking.png)"
   traj="$results/trajectories"
   mkdir -p "$traj"
-  mema_length=()  # --quick: 2 s of MEMA's 10 (the every-step plans of HiPBOT take ~40 s for all 10)
+  mema_length=()  # --quick: 200 steps of MEMA's 1000, as config_of's MEMA experiments
   [ "$quick" = 1 ] && mema_length=(--set mema.max_steps=200)
   "$hipbot" run --env panda --obstacles 3 --dynamic --method hipbot --seed 3 --trajectory "$traj/panda_hipbot.csv" >/dev/null
   "$py" scripts/plot_trajectory.py "$traj/panda_hipbot.csv" --out "$figures/panda_trajectory.png" \
