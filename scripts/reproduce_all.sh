@@ -63,20 +63,30 @@ figures="$pages/figures"
 configs="$out/configs"
 mkdir -p "$figures" "$results" "$configs"
 
+# --quick also shortens MEMA's episodes to 200 of their 1000 steps (a HiPBOT episode planning every
+# step takes ~40 s): the MEMA steps pass these run-config keys to their experiments and runs.
+mema_quick=()
+if [ "$quick" = 1 ]; then mema_quick=(mema.max_steps=200); fi
+
 # The experiment file a step runs: the shipped one, or in --quick a copy on each cell's first seed
-# (and MEMA episodes of 200 steps).
+# with the dotted KEY=VALUE arguments set in its base.
 config_of() {
   local name="$1" source="experiments/configs/$1.yaml"
+  shift
   if [ "$quick" = 0 ]; then echo "$source"; return; fi
-  "$py" - "$source" "$configs/$name.yaml" <<'PY'
+  "$py" - "$source" "$configs/$name.yaml" "$@" <<'PY'
 import sys, yaml
 with open(sys.argv[1]) as f:
     text = f.read()
 config = yaml.safe_load(text)
 config["seeds"]["count"] = 1
-base = config.setdefault("base", {})
-if base.get("env") == "mema":  # 2 s of MEMA's 10: a HiPBOT episode planning every step takes ~40 s
-    base.setdefault("mema", {})["max_steps"] = 200
+for setting in sys.argv[3:]:
+    key, value = setting.split("=", 1)
+    *sections, leaf = key.split(".")
+    node = config.setdefault("base", {})
+    for section in sections:
+        node = node.setdefault(section, {})
+    node[leaf] = yaml.safe_load(value)
 with open(sys.argv[2], "w") as f:
     f.write(f"# {sys.argv[1]} on one seed per cell (scripts/reproduce_all.sh --quick)\n")
     yaml.safe_dump(config, f, sort_keys=False)
@@ -84,12 +94,13 @@ PY
   echo "$configs/$name.yaml"
 }
 
-# Runs an experiment into results/<name> from scratch and writes its report.md.
+# Runs an experiment into results/<name> from scratch and writes its report.md; further
+# arguments go to config_of.
 experiment() {
   local name="$1" dir="$results/$1"
   if [ -d "$dir" ]; then rm -rf "$dir.previous"; mv "$dir" "$dir.previous"; fi
   local config log="$results/$1.log"
-  config="$(config_of "$name")"
+  config="$(config_of "$@")"
   if ! "$hipbot" experiment "$config" --out "$dir" --jobs "$jobs" >"$log" 2>&1; then
     tail -20 "$log" >&2
     echo "reproduce_all.sh: hipbot experiment $config failed (log: $log)" >&2
@@ -137,12 +148,12 @@ if wanted panda; then
   finish panda
 fi
 
+mema_note="D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision."
 if wanted mema; then
   begin "MEMA (mema.md)"
-  experiment mema_report
-  experiment mema
-  "$py" scripts/report_page.py "$pages/mema.md" --title "MEMA experiments" \
-      --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
+  experiment mema_report "${mema_quick[@]}"
+  experiment mema "${mema_quick[@]}"
+  "$py" scripts/report_page.py "$pages/mema.md" --title "MEMA experiments" --note "$mema_note" \
       --section "Held-out comparison at the defaults (experiments/configs/mema_report.yaml: a plan every step)" "$results/mema_report" \
       --section "Ablations on the tuning seeds (experiments/configs/mema.yaml: a plan every 5 steps)" "$results/mema" >/dev/null
   finish mema
@@ -150,10 +161,9 @@ fi
 
 if wanted mema_solver_ablation; then
   begin "MEMA solver ablation (mema_solver_ablation.md)"
-  experiment mema_solver_ablation
-  experiment mema_heldout_planners
-  "$py" scripts/report_page.py "$pages/mema_solver_ablation.md" --title "MEMA solver ablation in closed loop" \
-      --note "D2G is the mean of both agents' mean tracking errors; success needs both within 5 cm and no collision." \
+  experiment mema_solver_ablation "${mema_quick[@]}"
+  experiment mema_heldout_planners "${mema_quick[@]}"
+  "$py" scripts/report_page.py "$pages/mema_solver_ablation.md" --title "MEMA solver ablation in closed loop" --note "$mema_note" \
       --section "Every UOT backend under HiPBOT, HiPBI and the black box, tuning seeds 0-29 (experiments/configs/mema_solver_ablation.yaml: h = 10, a plan every 5 steps)" \
       "$results/mema_solver_ablation" \
       --section "RMPflow, HiPBOT and HiPBI on the held-out seeds 100-129 (experiments/configs/mema_heldout_planners.yaml: the same settings)" \
@@ -165,13 +175,13 @@ if wanted trajectories; then
   begin "Trajectories with their scenes (figures/panda_trajectory.png, figures/mema_trajectory.png, figures/mema_tracking.png)"
   traj="$results/trajectories"
   mkdir -p "$traj"
-  mema_length=()  # --quick: 200 steps of MEMA's 1000, as config_of's MEMA experiments
-  [ "$quick" = 1 ] && mema_length=(--set mema.max_steps=200)
+  mema_set=()
+  for setting in "${mema_quick[@]}"; do mema_set+=(--set "$setting"); done
   "$hipbot" run --env panda --obstacles 3 --dynamic --method hipbot --seed 3 --trajectory "$traj/panda_hipbot.csv" >/dev/null
   "$py" scripts/plot_trajectory.py "$traj/panda_hipbot.csv" --out "$figures/panda_trajectory.png" \
       --title "Panda, 3 moving obstacles, seed 3: HiPBOT h = 10" >/dev/null
   for method in rmpflow hipbot; do
-    "$hipbot" run --env mema --method "$method" --seed 100 "${mema_length[@]}" --trajectory "$traj/mema_$method.csv" >/dev/null
+    "$hipbot" run --env mema --method "$method" --seed 100 "${mema_set[@]}" --trajectory "$traj/mema_$method.csv" >/dev/null
   done
   "$py" scripts/plot_trajectory.py "$traj/mema_hipbot.csv" --out "$figures/mema_trajectory.png" \
       --title "MEMA, seed 100 (held out), the defaults: HiPBOT h = 10" >/dev/null
