@@ -1,10 +1,30 @@
 #include "blending/ot_blender.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solvers/solver_registry.h"
 
 namespace hipbot::blending {
+
+namespace {
+
+// C - lambda gamma log R, R the blend in force with each column scaled to sum to n (the uniform
+// blend is R = 1: no shift). A temperature that underflowed keeps a way back through the floor.
+void shift_by_blend_in_force(Eigen::MatrixXd& C, const Eigen::MatrixXd& current, double reg, double memory) {
+  if (current.rows() != C.rows() || current.cols() != C.cols()) return;  // a changed expert set
+  constexpr double kFloor = 1e-12;
+  const double n = static_cast<double>(C.rows());
+  for (Eigen::Index j = 0; j < C.cols(); ++j) {
+    const double mass = current.col(j).sum();
+    if (!(mass > 0.0) || !std::isfinite(mass)) continue;
+    for (Eigen::Index i = 0; i < C.rows(); ++i) {
+      C(i, j) -= reg * memory * std::log(std::max(n * current(i, j) / mass, kFloor));
+    }
+  }
+}
+
+}  // namespace
 
 const NameTable<CostNormalisation> kCostNormalisationNames{{CostNormalisation::kNone, "none"},
                                                            {CostNormalisation::kSubtractMin, "subtract_min"},
@@ -28,6 +48,7 @@ void OtBlender::do_plan(const PlanningProblem& planning, const Eigen::MatrixXd& 
       if (C.maxCoeff() > 0.0) C /= C.maxCoeff();
       break;
   }
+  if (options_.plan_memory > 0.0) shift_by_blend_in_force(C, current, options_.reg, options_.plan_memory);
   solvers::OtProblem& problem = result.ot_problem.emplace();
   problem.C = std::move(C);
   problem.a = Eigen::VectorXd::Constant(problem.C.rows(), options_.expert_prior);
@@ -129,7 +150,10 @@ std::unique_ptr<BlenderType> make_ot_blender_type() {
       .number("agent_prior", [](OtBlenderOptions& o) -> double& { return o.agent_prior; }, positive(1e6),
               "every entry of b")
       .choice("normalisation", [](OtBlenderOptions& o) -> CostNormalisation& { return o.normalisation; },
-              kCostNormalisationNames, "C as rolled out, C - min C, or C / max C");
+              kCostNormalisationNames, "C as rolled out, C - min C, or C / max C")
+      .number("plan_memory", [](OtBlenderOptions& o) -> double& { return o.plan_memory; },
+              NumberRange{0.0, 1.0, false, true},
+              "gamma: the entropic reference is the blend in force to this power (0: uniform, the paper)");
   return std::make_unique<OtBlenderType>(
       BlenderInfo{"hipbot", "HiPBOT: beta = the entropic unbalanced OT plan of the rollout cost matrix",
                   /*plans=*/true, /*uses_solver=*/true},

@@ -4,6 +4,13 @@
 // cost matrix C of the planning problem, with a = expert_prior 1_n, b = agent_prior 1_m,
 // reg = lambda and reg_m = lambda_KL, solved by any registered solver that takes the class.
 // Each plan warm-starts from the previous plan's potentials while the expert set is unchanged.
+//
+// plan_memory (gamma, default 0: the paper) makes the entropic term's reference the blend in
+// force instead of the uniform coupling: KL(P | R) with R_ij = (n beta_ij / sum_k beta_kj)^gamma,
+// which the solvers see as the cost C_ij - lambda gamma log R_ij (entropic OT against a
+// reference R is entropic OT on C - lambda log R). Each plan then reweights the blend in force by
+// exp(-C / lambda) rather than replacing it: an exponentiated-weights step whose memory of older
+// plans decays as gamma^k.
 
 #include <memory>
 #include <optional>
@@ -28,6 +35,7 @@ struct OtBlenderOptions {
   double expert_prior = 1.0;  // every entry of a (paper: n)
   double agent_prior = 1.0;   // every entry of b (paper: m)
   CostNormalisation normalisation = CostNormalisation::kNone;
+  double plan_memory = 0.0;   // gamma in [0, 1): the reference's power (above)
 };
 
 class OtBlender final : public Blender {

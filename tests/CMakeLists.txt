@@ -156,7 +156,7 @@ hipbot_test(envs_test envs/planar_world_test.cc envs/panda_kinematics_test.cc en
             envs/closed_loop_test.cc envs/panda_experts_test.cc envs/mema_test.cc)
 target_link_libraries(envs_test PRIVATE hipbot::envs_planar hipbot::envs_mema)
 
-hipbot_test(blending_test blending/agent_blend_test.cc)
+hipbot_test(blending_test blending/agent_blend_test.cc blending/ot_blender_test.cc)
 target_link_libraries(blending_test PRIVATE hipbot::blending)
 
 # Every shipped experiment file loads and validates (run_defaults.yaml is the run-config schema's
