@@ -26,6 +26,10 @@ struct WorldInfo {
   std::string length_unit;  // of D2G, tracking errors, positions and obstacle speeds
   int agents = 1;           // m, the columns of beta
   std::vector<std::string> trajectory_columns;  // the CSV header of `hipbot run --trajectory`
+  // {blender: {key: value}}: the blender settings this world is tuned with, where they differ
+  // from the blender's own defaults (which every world shares). A run's blender section
+  // overrides them key by key; `hipbot worlds` and `hipbot config --defaults` list them.
+  nlohmann::json blender_defaults = nlohmann::json::object();
 };
 
 // What every episode is run with, besides the world's own section.

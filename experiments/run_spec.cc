@@ -112,7 +112,11 @@ void refuse_changed(const blending::SectionSchema& schema, const json& section, 
 const blending::World& RunSpec::world() const { return WorldRegistry::instance().get(env); }
 const blending::BlenderType& RunSpec::blender() const { return BlenderRegistry::instance().get(method); }
 json RunSpec::world_section() const { return config.contains(env) ? config.at(env) : json::object(); }
-json RunSpec::blender_section() const { return config.contains(method) ? config.at(method) : json::object(); }
+json RunSpec::blender_section() const {
+  json section = world().info().blender_defaults.value(method, json::object());
+  if (config.contains(method) && !config.at(method).is_null()) section.merge_patch(config.at(method));
+  return section;
+}
 
 RunSpec resolve_run_config(const json& config) {
   if (!config.is_object()) throw ConfigError("config: must be a mapping of keys to values");
@@ -202,6 +206,13 @@ std::string defaults_yaml() {
     out += std::string(w->info().name.size() + 1 < 36 ? 35 - w->info().name.size() : 1, ' ');
     out += "# world: " + w->info().summary + " (lengths in " + w->info().length_unit + ")\n";
     out += w->config().defaults_yaml(2);
+    const json& tuned = w->info().blender_defaults;
+    for (const auto& [blender, section] : tuned.items()) {
+      for (const std::string& key : blending::leaf_keys(section)) {
+        out += "  # with this world, " + blender + "." + key + " defaults to " + blending::find_dotted(section, key)->dump() +
+               " (the world's blender_defaults; a run's " + blender + " section overrides it)\n";
+      }
+    }
   }
   for (const blending::BlenderType* b : BlenderRegistry::instance().entries()) {
     if (b->options().keys().empty()) continue;

@@ -153,9 +153,11 @@ if wanted mema; then
   begin "MEMA (mema.md)"
   experiment mema_report "${mema_quick[@]}"
   experiment mema "${mema_quick[@]}"
+  experiment mema_plan_memory "${mema_quick[@]}"
   "$py" scripts/report_page.py "$pages/mema.md" --title "MEMA experiments" --note "$mema_note" \
       --section "Held-out comparison at the defaults (experiments/configs/mema_report.yaml: a plan every step)" "$results/mema_report" \
-      --section "Ablations on the tuning seeds (experiments/configs/mema.yaml: a plan every 5 steps)" "$results/mema" >/dev/null
+      --section "Ablations on the tuning seeds (experiments/configs/mema.yaml: a plan every 5 steps)" "$results/mema" \
+      --section "HiPBOT's rollout policy and plan memory on the tuning seeds (experiments/configs/mema_plan_memory.yaml: a plan every 5 steps)" "$results/mema_plan_memory" >/dev/null
   finish mema
 fi
 

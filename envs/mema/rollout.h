@@ -27,7 +27,11 @@ struct MemaCostParams {
   double tracking_weight = 10.0;     // w_t per m
   double collision_weight = 10.0;    // w_c
   double collision_length = 0.02;    // l, m
-  blending::RolloutPolicy policy = blending::RolloutPolicy::kIndividual;
+  // Emphasised, with the world's hipbot.plan_memory 0.9 (unit.cc): each plan reweights the blend
+  // in force by what emphasising each expert does to it. Against single-expert rollouts on
+  // seeds 0-29 (a plan every 5 steps) SUC 60 -> 80 %, lower error in 25 of 30 episodes
+  // (papers/hipbot/README.md, MEMA).
+  blending::RolloutPolicy policy = blending::RolloutPolicy::kEmphasised;
   double emphasis = 10.0;  // kEmphasised: the factor on expert i's temperature
   blending::AgentCombination combination = blending::AgentCombination::kArgmin;
   // per_agent: measured on seeds 0-29, see papers/hipbot/README.md (MEMA, the agents' masses).

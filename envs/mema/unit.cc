@@ -139,7 +139,9 @@ std::unique_ptr<blending::World> make_mema_world_unit() {
               "sphere pairs whose surfaces are farther apart are left out, m");
   return std::make_unique<MemaWorldUnit>(
       blending::WorldInfo{"mema", "two Panda arms on a torso lift tracking antiphase circles past a moving obstacle",
-                          "m", 2, kTrajectoryColumns},
+                          "m", 2, kTrajectoryColumns,
+                          // With emphasised rollouts (rollout.h): plans that reweight the blend in force.
+                          {{"hipbot", {{"plan_memory", 0.9}}}}},
       std::move(s));
 }
 

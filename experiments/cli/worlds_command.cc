@@ -19,7 +19,8 @@ int list_worlds(bool as_json) {
     listing.push_back({{"name", info.name}, {"summary", info.summary}, {"origin", registry.origin(info.name)},
                        {"length_unit", info.length_unit},
                        {"agents", info.agents}, {"config_section", info.name},
-                       {"trajectory_columns", info.trajectory_columns}, {"keys", keys_json(world->config())}});
+                       {"trajectory_columns", info.trajectory_columns}, {"blender_defaults", info.blender_defaults},
+                       {"keys", keys_json(world->config())}});
   }
   if (as_json) {
     std::cout << listing.dump() << '\n';
@@ -32,6 +33,7 @@ int list_worlds(bool as_json) {
               << w["config_section"].get<std::string>() << ", trajectory columns";
     for (const auto& c : w["trajectory_columns"]) std::cout << ' ' << c.get<std::string>();
     std::cout << '\n';
+    if (!w["blender_defaults"].empty()) std::cout << "  blender defaults: " << w["blender_defaults"].dump() << '\n';
     print_keys(w["keys"], w["name"].get<std::string>());
   }
   return 0;

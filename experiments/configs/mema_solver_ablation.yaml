@@ -6,10 +6,15 @@
 # Offline, `hipbot agree` on recorded MEMA problems gives the per-agent temperature differences
 # these episodes start from (papers/hipbot/README.md, MEMA).
 name: mema_solver_ablation
+# HiPBOT here is the paper's: each entry a rollout of one expert alone, no plan memory (the MEMA
+# defaults before emphasised rollouts and hipbot.plan_memory 0.9; mema.yaml and mema_plan_memory.yaml
+# run those), pinned so that the backends are compared as they were measured.
 base:
   env: mema
   episode: {replan_every: 5}
   rollout: {horizon: 10}
+  mema: {cost: {policy: individual}}
+  hipbot: {plan_memory: 0.0}
 variants:
   - {method: rmpflow}
   - {method: hipbot, hipbot: {solver: sinkhorn_unbalanced}}

@@ -136,7 +136,7 @@ mema:                               # world: two Panda arms on a torso lift trac
     collision_weight: 10.0          # w_c; [0, 1e+06]
     collision_length: 0.02          # l, m; (0, 10]
     rollout_dt: 0.05                # s per rollout step; (0, 1]
-    policy: individual              # individual: agent j follows expert i alone; emphasised: j's blend with expert i's temperature x emphasis; individual | emphasised
+    policy: emphasised              # individual: agent j follows expert i alone; emphasised: j's blend with expert i's temperature x emphasis; individual | emphasised
     emphasis: 10.0                  # emphasised: the factor on expert i's temperature; (0, 1e+06]
     threads: 1                      # rollout threads; [1, 256]
   experts:
@@ -161,6 +161,7 @@ mema:                               # world: two Panda arms on a torso lift trac
       epsilon: 0.2                  # collision avoidance (obstacle, other arm, torso, self); (0, 1e+06]
       alpha: 0.01                   # its gain; [0, 1e+06]
     collision_cutoff: 0.3           # sphere pairs whose surfaces are farther apart are left out, m; (0, 10]
+  # with this world, hipbot.plan_memory defaults to 0.9 (the world's blender_defaults; a run's hipbot section overrides it)
 
 panda:                              # world: 7-DoF Panda, box to box among sphere obstacles (static or moving) (lengths in m)
   dynamic: false                    # the obstacles move as dynamic_motion says
@@ -205,6 +206,7 @@ hipbot:                             # blender: HiPBOT: beta = the entropic unbal
   expert_prior: 1.0                 # every entry of a; (0, 1e+06]
   agent_prior: 1.0                  # every entry of b; (0, 1e+06]
   normalisation: none               # C as rolled out, C - min C, or C / max C; none | subtract_min | divide_max
+  plan_memory: 0.0                  # gamma: the entropic reference is the blend in force to this power (0: uniform, the paper); [0, 1)
 
 nlopt_blackbox:                     # blender: NLopt BOBYQA / COBYLA on log beta against the blended rollout cost
   algorithm: bobyqa                 # NLopt's derivative-free algorithm; bobyqa | cobyla

@@ -231,7 +231,9 @@ TEST(Mema, TrackingCarriesTheReferencesAcceleration) {
 TEST(Mema, CostMatrixHasOneColumnPerAgentAndEveryBlenderPlansOnIt) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
   const MemaExpertBank bank;
-  const MemaRolloutEvaluator evaluator(bank, {});
+  MemaCostParams alone;
+  alone.policy = RolloutPolicy::kIndividual;
+  const MemaRolloutEvaluator evaluator(bank, alone);
   const MemaPlanningProblem problem(evaluator, world);
   const Eigen::MatrixXd current = Eigen::MatrixXd::Ones(kMemaExperts, 2);
   const Eigen::MatrixXd C = problem.cost_matrix(current, solvers::SolveClock(solvers::kInf));
@@ -304,7 +306,9 @@ TEST(Mema, EmphasisedRolloutsFollowTheBlendInForce) {
   MemaCostParams emphasised = neutral;
   emphasised.emphasis = 10.0;
   const Eigen::MatrixXd E = MemaRolloutEvaluator(bank, emphasised).cost_matrix(world, current);
-  const Eigen::MatrixXd I = MemaRolloutEvaluator(bank, {}).cost_matrix(world, current);
+  MemaCostParams alone;
+  alone.policy = RolloutPolicy::kIndividual;
+  const Eigen::MatrixXd I = MemaRolloutEvaluator(bank, alone).cost_matrix(world, current);
   EXPECT_GT(E.col(0).maxCoeff() - E.col(0).minCoeff(), 0.0);
   EXPECT_GT((E - I).cwiseAbs().maxCoeff(), 1e-6);
   // Emphasising tracking keeps the hand on course better than emphasising the damper.

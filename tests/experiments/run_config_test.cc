@@ -47,6 +47,31 @@ TEST(RunConfig, KeysReachTheirSections) {
   EXPECT_EQ(inf.blender_section().at("reg_m"), ".inf");
 }
 
+TEST(RunConfig, AWorldsBlenderDefaultsSitUnderTheRunsOwnSection) {
+  // MEMA is tuned with hipbot.plan_memory 0.9; the blender's own default (0) holds elsewhere.
+  const RunSpec mema = resolve_run_config(parse_yaml_config("env: mema\n", "config"));
+  EXPECT_EQ(mema.blender_section().at("plan_memory"), 0.9);
+  EXPECT_FALSE(resolve_run_config(parse_yaml_config("env: box\n", "config")).blender_section().contains("plan_memory"));
+  // The run's section wins key by key and keeps the world's other defaults.
+  const RunSpec paper = resolve_run_config(parse_yaml_config("env: mema\nhipbot: {plan_memory: 0, reg: 2}\n", "config"));
+  EXPECT_EQ(paper.blender_section().at("plan_memory"), 0);
+  EXPECT_EQ(paper.blender_section().at("reg"), 2);
+  // Another method does not get hipbot's defaults, and its run is not refused for them.
+  EXPECT_TRUE(resolve_run_config(parse_yaml_config("env: mema\nmethod: hipbi\n", "config")).blender_section().empty());
+}
+
+TEST(RunConfig, EveryWorldsBlenderDefaultsAreValidForTheirBlender) {
+  for (const blending::World* world : blending::WorldRegistry::instance().entries()) {
+    for (const auto& [blender, section] : world->info().blender_defaults.items()) {
+      SCOPED_TRACE(world->info().name + ": " + blender);
+      const blending::BlenderType* type = blending::BlenderRegistry::instance().find(blender);
+      ASSERT_NE(type, nullptr);
+      EXPECT_NO_THROW(type->validate(section, blender));
+      EXPECT_NO_THROW(resolve_run_config({{"env", world->info().name}, {"method", blender}}));
+    }
+  }
+}
+
 TEST(RunConfig, RefusalsNameTheKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"env: mars\n", "env: unknown world 'mars'"},
