@@ -4,6 +4,7 @@
 
 #include "blending/blender_registry.h"
 #include "envs/mema/rollout.h"
+#include "envs/mema/unit.h"
 #include "envs/panda/rollout.h"
 #include "envs/planar/rollout.h"
 
@@ -81,14 +82,15 @@ void BM_HipbotPlanPanda3Threads2(benchmark::State& state) { panda_plan(state, "h
 BENCHMARK(BM_HipbotPlanPanda3Threads2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The MEMA world: the 12 x 2 cost matrix (24 rollouts of h = 10, each stepping both agents'
-// blends) and the UOT plan on it.
+// blends) and the UOT plan on it, with the world's defaults (its hipbot settings included).
 void mema_plan(benchmark::State& state, int threads) {
   const envs::MemaWorld world(envs::DualArmModel{envs::default_panda_model()}, {}, 3);
   const envs::MemaExpertBank bank;
   envs::MemaCostParams cost;
   cost.threads = threads;
   const envs::MemaRolloutEvaluator evaluator(bank, cost);
-  plan_repeatedly(state, "hipbot", envs::MemaPlanningProblem(evaluator, world));
+  const nlohmann::json hipbot = envs::make_mema_world_unit()->info().blender_defaults.value("hipbot", nlohmann::json::object());
+  plan_repeatedly(state, "hipbot", envs::MemaPlanningProblem(evaluator, world), hipbot);
 }
 void BM_HipbotPlanMema(benchmark::State& state) { mema_plan(state, 1); }
 BENCHMARK(BM_HipbotPlanMema)->Unit(benchmark::kMillisecond);
