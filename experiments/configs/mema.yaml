@@ -2,7 +2,8 @@
 # circles that nearly touch, past a moving obstacle (envs/mema/world.h). The ablations, on the
 # tuning seeds 0-29, planning every 5 steps (50 ms) to keep the sweep short: RMPflow (fixed
 # blend) against HiPBOT (h = 10, n = 12 experts x m = 2 agents) at the defaults (each agent's plan
-# column divided by its mass, mema.agent_mass: per_agent), HiPBOT with the plan's raw masses, and
+# column divided by its mass, mema.agent_mass: per_agent; emphasised rollouts and the world's
+# hipbot.plan_memory 0.9, mema_plan_memory.yaml), HiPBOT with the plan's raw masses, and
 # the paper's combination sum_j M_j^+ f_j in place of the argmin. The reported comparison at the
 # defaults (replanning every step, seeds 100-129) is mema_report.yaml.
 name: mema
