@@ -89,7 +89,8 @@ void mema_plan(benchmark::State& state, int threads) {
   envs::MemaCostParams cost;
   cost.threads = threads;
   const envs::MemaRolloutEvaluator evaluator(bank, cost);
-  const nlohmann::json hipbot = envs::make_mema_world_unit()->info().blender_defaults.value("hipbot", nlohmann::json::object());
+  const nlohmann::json hipbot =
+      envs::make_mema_world_unit()->info().blender_defaults.value("hipbot", nlohmann::json::object());
   plan_repeatedly(state, "hipbot", envs::MemaPlanningProblem(evaluator, world), hipbot);
 }
 void BM_HipbotPlanMema(benchmark::State& state) { mema_plan(state, 1); }
