@@ -1,20 +1,17 @@
 # The MEMA solver ablation in closed loop: the two-agent world, where the UOT plan is no longer a
-# per-column softmax, run by HiPBOT over every backend that takes the unbalanced problem (the
-# exact ones and the approximate cem_uot), beside HiPBI (CEM over beta on the blended rollout
-# cost) and the NLopt black box, all at h = 10 and a plan every 5 steps on the tuning seeds 0-29,
-# as in mema.yaml (whose rmpflow and hipbot rows are the first two here, episode for episode).
+# per-column softmax, run by HiPBOT at its MEMA defaults (emphasised rollouts, plan memory 0.9,
+# per-agent column masses) over every backend that takes the unbalanced problem (the exact ones
+# and the approximate cem_uot), beside HiPBI (CEM over beta on the blended rollout cost) and the
+# NLopt black box, all at h = 10 and a plan every 5 steps on the tuning seeds 0-29, as in
+# mema.yaml (whose rmpflow and hipbot rows are the first two here, episode for episode). The
+# paper's single-expert rollouts without plan memory are mema_plan_memory.yaml's first row.
 # Offline, `hipbot agree` on recorded MEMA problems gives the per-agent temperature differences
 # these episodes start from (papers/hipbot/README.md, MEMA).
 name: mema_solver_ablation
-# HiPBOT here is the paper's: each entry a rollout of one expert alone, no plan memory (the MEMA
-# defaults before emphasised rollouts and hipbot.plan_memory 0.9; mema.yaml and mema_plan_memory.yaml
-# run those), pinned so that the backends are compared as they were measured.
 base:
   env: mema
   episode: {replan_every: 5}
   rollout: {horizon: 10}
-  mema: {cost: {policy: individual}}
-  hipbot: {plan_memory: 0.0}
 variants:
   - {method: rmpflow}
   - {method: hipbot, hipbot: {solver: sinkhorn_unbalanced}}
