@@ -56,6 +56,10 @@ nlohmann::json config_value(double x) {
   return x;
 }
 
+std::string value_text(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::vector<std::string> leaf_keys(const nlohmann::json& section) {
   std::vector<std::string> out;
   if (!section.is_object()) return out;

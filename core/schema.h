@@ -73,6 +73,9 @@ std::string join_names(const std::vector<std::string>& names, const char* separa
 bool config_number(const nlohmann::json& value, double& x);
 /// The config value of x: a JSON number, or ".inf" / "-.inf".
 nlohmann::json config_value(double x);
+/// A value as a refusal message quotes it: its JSON text, each byte that is not UTF-8 shown as
+/// U+FFFD. A YAML file can hold such bytes in a string, and a message must never throw.
+std::string value_text(const nlohmann::json& value);
 
 /// One key of a section, type-erased; its default is the value in the default-constructed struct.
 struct KeyInfo {
@@ -134,7 +137,7 @@ class Schema final : public SectionSchema {
         std::move(name), "number", range_text, std::move(meaning),
         [field, range, range_text](T& t, const nlohmann::json& v, const std::string& where) {
           double x;
-          if (!config_number(v, x)) fail(where, "must be a number (got " + v.dump() + ")");
+          if (!config_number(v, x)) fail(where, "must be a number (got " + value_text(v) + ")");
           if (!range.contains(x)) fail(where, out_of_range(range_text, config_value(x)));
           field(t) = x;
         },
@@ -163,7 +166,7 @@ class Schema final : public SectionSchema {
             const double x = v.get<double>();
             fits = x >= static_cast<double>(min) && x <= static_cast<double>(max);
           } else {
-            fail(where, "must be an integer (got " + v.dump() + ")");
+            fail(where, "must be an integer (got " + value_text(v) + ")");
           }
           if (!fits) fail(where, out_of_range(range_text, v));
           field(t) = v.is_number_integer() ? static_cast<Int>(v.get<long long>())
@@ -182,7 +185,7 @@ class Schema final : public SectionSchema {
     add(
         std::move(name), "flag", "true | false", std::move(meaning),
         [field](T& t, const nlohmann::json& v, const std::string& where) {
-          if (!v.is_boolean()) fail(where, "must be true or false (got " + v.dump() + ")");
+          if (!v.is_boolean()) fail(where, "must be true or false (got " + value_text(v) + ")");
           field(t) = v.get<bool>();
         },
         [field](const T& t) { return nlohmann::json(field(const_cast<T&>(t))); });
@@ -196,7 +199,7 @@ class Schema final : public SectionSchema {
     add(
         std::move(name), "text", std::move(range), std::move(meaning),
         [field, check](T& t, const nlohmann::json& v, const std::string& where) {
-          if (!v.is_string()) fail(where, "must be a string (got " + v.dump() + ")");
+          if (!v.is_string()) fail(where, "must be a string (got " + value_text(v) + ")");
           if (check) {
             const std::string reason = check(v.get<std::string>());
             if (!reason.empty()) fail(where, reason);
@@ -225,7 +228,7 @@ class Schema final : public SectionSchema {
               }
             }
           }
-          fail(where, "unknown value " + v.dump() + " (one of " + range_text + ")");
+          fail(where, "unknown value " + value_text(v) + " (one of " + range_text + ")");
         },
         [field, table](const T& t) {
           return nlohmann::json(std::string(name_of(table, field(const_cast<T&>(t)))));
@@ -348,7 +351,7 @@ class Schema final : public SectionSchema {
     throw ConfigError(where + ": " + reason);
   }
   static std::string out_of_range(const std::string& range_text, const nlohmann::json& got) {
-    return "must be in " + range_text + " (got " + got.dump() + ")";
+    return "must be in " + range_text + " (got " + value_text(got) + ")";
   }
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;

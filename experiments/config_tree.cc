@@ -66,6 +66,16 @@ struct Expansion {
 
 std::string place(const std::string& where) { return where.empty() ? std::string("config") : where; }
 
+// Config values become JSON (episode keys, results rows), whose strings are UTF-8; a YAML file can
+// hold any byte. nlohmann's writer is the check: it names the first byte that is not UTF-8.
+void require_utf8(const std::string& text, const std::string& where) {
+  try {
+    (void)json(text).dump();
+  } catch (const json::type_error& error) {
+    throw ConfigError(place(where) + ": not UTF-8 text (" + error.what() + ")");
+  }
+}
+
 json convert(const YAML::Node& node, const std::string& where, Expansion& expansion) {
   if (++expansion.values > kMaxConfigValues) {
     throw ConfigError(place(where) + ": the document expands to more than " +
@@ -98,6 +108,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
           throw ConfigError((where.empty() ? "config" : where) + ": keys must be plain names");
         const std::string key = entry.first.Scalar();
         count_bytes(key.size());
+        require_utf8(key, where.empty() ? "config (a key)" : where + " (a key)");
         const std::string path = where.empty() ? key : where + "." + key;
         if (object.contains(key)) throw ConfigError(path + ": duplicate key");
         object[key] = convert(entry.second, path, expansion);
@@ -113,6 +124,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
     }
     case YAML::NodeType::Scalar:
       count_bytes(node.Scalar().size());
+      require_utf8(node.Scalar(), where);
       return scalar(node);
     default:
       return nullptr;

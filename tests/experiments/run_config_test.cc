@@ -103,11 +103,25 @@ TEST(RunConfig, RefusalsNameTheKey) {
       {"hipbi: {elites: 40}\nmethod: hipbi\n", "hipbi.elites: must be <= population"},
       {"box: {world: 5}\n", "box.world: must be a mapping of keys to values"},
       {"box: {wdth: 5}\n", "box.wdth: unknown key"},
+      // Bytes that are not UTF-8 (found by fuzzing: the refusal itself threw nlohmann's type_error).
+      {"box: {world: {dt: 1.0 \xae}}\n", "box.world.dt: not UTF-8 text"},
+      {"box: {\xae: 1}\n", "box (a key): not UTF-8 text"},
   };
   for (const auto& [yaml, expected] : cases) {
     SCOPED_TRACE(yaml);
     const std::string said = refusal(yaml);
     EXPECT_EQ(said.rfind(expected, 0), 0u) << said;
+  }
+}
+
+TEST(RunConfig, ARefusalQuotesAValueThatIsNotUtf8WithoutThrowingItself) {
+  // Readers other than the YAML one may hand such a string to a schema.
+  const nlohmann::json config = {{"box", {{"world", {{"dt", "1.0 \xae"}}}}}};
+  try {
+    resolve_run_config(config);
+    FAIL() << "accepted";
+  } catch (const ConfigError& error) {
+    EXPECT_STREQ(error.what(), "box.world.dt: must be a number (got \"1.0 \xef\xbf\xbd\")");
   }
 }
 
