@@ -67,7 +67,8 @@ std::string paper_text(const json& paper, const json& tables, const std::string&
       return format(metric == "suc" || metric == "safe" ? "%.0f %%" : "%.1f",
                     v.is_array() ? v.at(0).get<double>() : v.get<double>());
     }
-    throw ConfigError(where + ".paper." + side + ": no row of " + table + " matches " + want.dump());
+    throw ConfigError(where + ".paper." + side + ": no row of " + table + " matches " +
+                      core::value_text(want));
   };
   const std::string cell = value_of("cell"), baseline = value_of("baseline");
   return baseline.empty() ? cell : cell + " vs " + baseline;

@@ -273,9 +273,10 @@ FolderContents merge_sweeps(const std::vector<std::string>& shard_dirs, const st
   // Shards whose rows were made with other robot files (sweep.cc: meta.json's world_files) are
   // results of another experiment.
   auto hashes = [](const json& meta) {
-    std::vector<std::string> out;
-    for (const json& file : meta.value("world_files", json::array())) out.push_back(file.value("sha256", ""));
-    return out;
+    std::vector<std::string> sha256s;
+    for (const json& file : meta.value("world_files", json::array()))
+      sha256s.push_back(file.value("sha256", ""));
+    return sha256s;
   };
   for (size_t s = 1; s < shards.size(); ++s) {
     if (hashes(shards[s].meta) != hashes(shards[0].meta)) {

@@ -26,14 +26,15 @@ using solvers::kInf;
 }
 
 double read_number(const json& value, const std::string& field) {
-  if (!value.is_number()) fail(field, "must be a number (got " + value.dump() + ")");
+  if (!value.is_number()) fail(field, "must be a number (got " + core::value_text(value) + ")");
   return value.get<double>();
 }
 
 // A number, or "inf" (also YAML's ".inf").
 double read_number_or_inf(const json& value, const std::string& field) {
   double x;
-  if (!core::config_number(value, x)) fail(field, "must be a number or \"inf\" (got " + value.dump() + ")");
+  if (!core::config_number(value, x))
+    fail(field, "must be a number or \"inf\" (got " + core::value_text(value) + ")");
   return x;
 }
 

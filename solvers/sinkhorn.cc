@@ -499,7 +499,8 @@ const core::Schema<BalancedSinkhornSettings>& balanced_sinkhorn_options_schema()
         [](const nlohmann::json& v, const std::string& where) -> std::optional<bool> {
           if (v.is_boolean()) return v.get<bool>();
           if (v == "auto") return std::nullopt;
-          throw core::ConfigError(where + ": must be true, false or \"auto\" (got " + v.dump() + ")");
+          throw core::ConfigError(where + ": must be true, false or \"auto\" (got " + core::value_text(v) +
+                                  ")");
         },
         [](const std::optional<bool>& x) { return x ? nlohmann::json(*x) : nlohmann::json("auto"); });
     add_shared_keys(s);

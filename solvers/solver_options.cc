@@ -84,7 +84,7 @@ SolverOptions read_solver_options(const nlohmann::json& options) {
       read.backend[key] = value;
     } else {
       throw core::ConfigError("options." + key + ": must be a number, true, false or a string (got " +
-                              value.dump() + ")");
+                              core::value_text(value) + ")");
     }
   }
   solver_options_schema().read(common, "options", read);
