@@ -12,6 +12,26 @@ namespace hipbot::solvers {
 
 using Eigen::Index;
 
+namespace {
+
+// Before the first Newton step and after the last, the iteration does O(n m) work it cannot
+// interrupt: -C/reg and the plan's storage (first touched), the starting sweeps, the evaluation
+// at the start and the one that forms the returned plan. Per plan entry, measured with
+// EntropicDual at 500^2-2000^2 on a loaded 2-core AMD EPYC: construction 20-40 ns, a sweep 5 ns,
+// an evaluation 25-34 ns; the rates below are the upper ends.
+constexpr double kSetUpSecondsPerEntry = 4e-8;
+constexpr double kSweepSecondsPerEntry = 6e-9;
+constexpr double kEvaluationSecondsPerEntry = 3.5e-8;
+
+double predicted_fixed_work_s(const OtProblem& problem, int sweeps) {
+  const bool warm = problem.warm_start.has_value();
+  return static_cast<double>(problem.C.size()) *
+         (kSetUpSecondsPerEntry + (warm ? 0 : sweeps) * kSweepSecondsPerEntry +
+          2.0 * kEvaluationSecondsPerEntry);
+}
+
+}  // namespace
+
 const core::Schema<NewtonSettings>& newton_options_schema(NewtonBackend backend) {
   using S = NewtonSettings;
   auto make = [](bool with_truncation, bool with_initial_sweeps) {
@@ -50,6 +70,18 @@ const core::Schema<NewtonSettings>& newton_options_schema(NewtonBackend backend)
 void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options, const SolveClock& clock,
                           NewtonBackend backend, NewtonSystem& system, OtResult& result) {
   const NewtonSettings settings = backend_settings(newton_options_schema(backend), options);
+  if (std::isfinite(options.time_limit_s)) {
+    if (const double fixed_s = predicted_fixed_work_s(problem, settings.initial_sweeps);
+        fixed_s > clock.remaining_s()) {
+      result.status = Status::kTimeLimit;
+      result.message = "time_limit: setting up the dual and forming its plan would take about " +
+                       number_text(fixed_s, 2) + " s (predicted from the size; it cannot be interrupted), " +
+                       "more than the " + number_text(std::max(0.0, clock.remaining_s()), 2) +
+                       " s left; the plan is the product of the marginals";
+      result.plan = problem.a * problem.b.transpose() / std::sqrt(problem.a.sum() * problem.b.sum());
+      return;
+    }
+  }
   EntropicDual dual(problem);
   DualProgress progress(dual, options, clock, result);
   const Index size = dual.size();
@@ -58,11 +90,15 @@ void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options
   dual.initial_point(x.data(), settings.initial_sweeps);
   dual.translate_optimally(x.data());
   double value = 0.0;
+  const double evaluation_start_s = clock.elapsed_s();
   if (!dual.evaluate(x.data(), &value, gradient.data())) {
     result.status = Status::kNumericalFailure;
     result.message = "the initial dual point overflows";
     return;
   }
+  // What one more evaluation costs: each step makes at least two (the line-search trial and the
+  // point after the translation), and finish() one to form the plan.
+  const double evaluation_s = clock.elapsed_s() - evaluation_start_s;
   Index kept_entries = 0, total_entries = 0;
   int iteration = 0;
   // Steps that neither halved the best residual nor lowered J beyond its rounding: near the
@@ -100,7 +136,7 @@ void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options
       stop(Status::kIterationLimit, "iteration_limit");
       break;
     }
-    if (clock.expired()) {
+    if (clock.expired() || clock.remaining_s() < evaluation_s) {
       stop(Status::kTimeLimit, "time_limit");
       break;
     }
@@ -126,14 +162,17 @@ void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options
       step = -gradient.head(unknowns);
       double truncation = settings.truncation;
       if (std::isfinite(options.time_limit_s)) {
-        const double predicted_s = last_step_s >= 0.0 ? last_step_s
-                                                      : system.predicted_first_step_s(
-                                                            unknowns, dual.rows() * (unknowns - dual.rows()));
+        const double predicted_s =
+            (last_step_s >= 0.0
+                 ? last_step_s
+                 : system.predicted_first_step_s(unknowns, dual.rows() * (unknowns - dual.rows()))) +
+            3.0 * evaluation_s;
         if (predicted_s > clock.remaining_s()) {
           out_of_time = "time_limit: the next Newton step would take about " + number_text(predicted_s, 2) +
                         " s (" + system.factorisation_name() + ", " +
                         (last_step_s >= 0.0 ? "as long as the last" : "predicted from its size") +
-                        "), more than the " + number_text(std::max(0.0, clock.remaining_s()), 2) + " s left";
+                        ", and three evaluations of the dual" + "), more than the " +
+                        number_text(std::max(0.0, clock.remaining_s()), 2) + " s left";
           break;
         }
       }

@@ -71,6 +71,31 @@ TEST(TimeLimitCem, ALargePopulationIsStoppedOnTime) {
 #endif
 }
 
+// newton_cholmod's set-up and final plan (-C/reg, the starting sweep, two evaluations: ~0.3 s at
+// 2000 x 2000) used to run outside its budget: 0.37 s in the solver, 0.57 s in all, at 0.2 s. They
+// are predicted from the size now, and not started when they would not fit.
+TEST(TimeLimitNewton, TheSetUpAndTheFinalPlanAreBudgeted) {
+  const Solver* solver = SolverRegistry::instance().find("newton_cholmod");
+  if (solver == nullptr) GTEST_SKIP() << "newton_cholmod is not available in this build";
+  const OtProblem problem = random_points_problem(2000, 2000, 0.01, 1.0, 1);
+  for (const double limit_s : {0.2, 1.0}) {  // refused up front; set up, then the first step refused
+    SolverOptions options;
+    options.time_limit_s = limit_s;
+    options.tol = 1e-14;
+    const auto start = std::chrono::steady_clock::now();
+    const OtResult result = solver->solve(problem, options);
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    SCOPED_TRACE("limit " + std::to_string(limit_s) + " s: " + std::to_string(elapsed_s) +
+                 " s: " + result.message);
+    EXPECT_EQ(result.status, Status::kTimeLimit);
+    ASSERT_GT(result.plan.size(), 0);
+    EXPECT_TRUE(result.plan.allFinite());
+#ifndef HIPBOT_SANITIZER_BUILD
+    EXPECT_LE(elapsed_s, 1.2 * limit_s + 0.05);
+#endif
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllRegistered, TimeLimit, ::testing::ValuesIn(SolverRegistry::instance().names()),
                          [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
 
