@@ -52,13 +52,12 @@ json scalar(const YAML::Node& node) {
 // ("billion laughs"); the tree is cut off, by values and by bytes, long before it could exhaust
 // memory. Nesting is bounded too: no config is deeper than a few levels, and a parser's or a
 // tree's recursion must not meet the stack's end.
-constexpr size_t kMaxConfigValues = 1'000'000;
 constexpr size_t kMaxConfigBytes = 16u << 20;
-constexpr size_t kMaxExpandedBytes = 64u << 20;
 constexpr size_t kMaxDepth = 256;
 
 // What a document has expanded to so far.
 struct Expansion {
+  const ExpansionLimits& limits;
   size_t values = 0;
   size_t bytes = 0;  // of its scalars and keys
   size_t depth = 0;
@@ -77,15 +76,15 @@ void require_utf8(const std::string& text, const std::string& where) {
 }
 
 json convert(const YAML::Node& node, const std::string& where, Expansion& expansion) {
-  if (++expansion.values > kMaxConfigValues) {
+  if (++expansion.values > expansion.limits.values) {
     throw ConfigError(place(where) + ": the document expands to more than " +
-                      std::to_string(kMaxConfigValues) + " values (through YAML aliases?)");
+                      std::to_string(expansion.limits.values) + " values (through YAML aliases?)");
   }
   auto count_bytes = [&](size_t n) {
     expansion.bytes += n;
-    if (expansion.bytes > kMaxExpandedBytes) {
+    if (expansion.bytes > expansion.limits.bytes) {
       throw ConfigError(place(where) + ": the document expands to more than " +
-                        std::to_string(kMaxExpandedBytes >> 20) + " MiB (through YAML aliases?)");
+                        std::to_string(expansion.limits.bytes >> 20) + " MiB (through YAML aliases?)");
     }
   };
   if (node.IsMap() || node.IsSequence()) {
@@ -133,7 +132,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
 
 }  // namespace
 
-json parse_yaml_config(const std::string& text, const std::string& what) {
+json parse_yaml_config(const std::string& text, const std::string& what, const ExpansionLimits& limits) {
   if (text.size() > kMaxConfigBytes) {
     throw ConfigError(what + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
                       " MiB; not a config file");
@@ -145,7 +144,7 @@ json parse_yaml_config(const std::string& text, const std::string& what) {
     throw ConfigError(what + ": malformed YAML: " + error.what());
   }
   try {
-    Expansion expansion;
+    Expansion expansion{limits};
     json tree = convert(root, "", expansion);
     return tree.is_null() ? json::object() : tree;  // an empty file changes nothing
   } catch (const YAML::Exception& error) {

@@ -16,10 +16,18 @@
 
 namespace hipbot::experiments {
 
+/// What a YAML document may expand to through its aliases. Every config reader uses the defaults;
+/// smaller limits serve a caller that must stay cheap (the fuzz harness screens its inputs so).
+struct ExpansionLimits {
+  size_t values = 1'000'000;  ///< values: scalars, mappings and sequences
+  size_t bytes = 64u << 20;   ///< bytes of scalars and keys (a whole number of MiB)
+};
+
 /// YAML text as the JSON tree the schemas read (an empty text is an empty mapping); `what` names
 /// the text in messages.
 /// \throws core::ConfigError "<what>: reason" for malformed YAML and everything refused above.
-nlohmann::json parse_yaml_config(const std::string& text, const std::string& what);
+nlohmann::json parse_yaml_config(const std::string& text, const std::string& what,
+                                 const ExpansionLimits& limits = {});
 /// A YAML file (read with read_config_text) as the JSON tree the schemas read; messages name
 /// `what` and the path.
 /// \throws core::ConfigError "<what> '<path>': reason".

@@ -36,9 +36,13 @@ for target in "${targets[@]}"; do
   findings="$build_dir/findings/$target"
   mkdir -p "$corpus" "$findings"
   cp -n "$root/tests/fuzz/corpus/$target/"* "$corpus/" 2>/dev/null || true
-  echo "== $target: ${seconds} s"
+  # solve_json's matrices need room; configs are short, and a campaign over 64 KB configs runs
+  # at a tenth of the speed (ASan reads every byte of YAML) without reaching more code.
+  max_len=65536
+  [ "$target" = experiment_config ] && max_len=4096
+  echo "== $target: ${seconds} s, inputs up to $max_len bytes"
   "$build_dir/tests/fuzz/${target}_fuzz" "$corpus" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=1024 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
+    -rss_limit_mb=1024 -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$findings/" \
     2>&1 | tee "$build_dir/$target.log" | grep -E "^(#[0-9]+.*(NEW|REDUCE|DONE|pulse)|==|stat::|INFO: Done)" || true
   echo "   findings: $(ls "$findings" | wc -l) in $findings"
 done

@@ -55,6 +55,29 @@ TEST(ConfigTree, YamlNestingIsBoundedAt256Levels) {
             std::string::npos);
 }
 
+TEST(ConfigTree, SmallerExpansionLimitsRefuseEarlierWithTheSameMessages) {
+  const std::string text =
+      "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n";
+  EXPECT_EQ(refusal_yaml(text), "accepted");
+  try {
+    parse_yaml_config(text, "config", ExpansionLimits{50, 1u << 20});
+    FAIL() << "accepted";
+  } catch (const core::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("the document expands to more than 50 values"),
+              std::string::npos)
+        << error.what();
+  }
+  const std::string bytes = "a: &a \"" + std::string(600000, 'x') + "\"\nb: [*a, *a]\n";
+  EXPECT_EQ(refusal_yaml(bytes), "accepted");
+  try {
+    parse_yaml_config(bytes, "config", ExpansionLimits{1000, 1u << 20});
+    FAIL() << "accepted";
+  } catch (const core::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("the document expands to more than 1 MiB"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(ConfigTree, YamlAliasesAreBoundedByBytesAsWellAsValues) {
   // 30 KB aliased 50 x 50 times: 2 600 values, 75 MB.
   const std::string big(30000, 'x');

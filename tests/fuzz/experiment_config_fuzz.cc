@@ -15,6 +15,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   // A `plugins:` list loads shared libraries named by the input: not something to fuzz with.
   if (text.find("plugins") != std::string::npos) return 0;
+  // An alias bomb is refused at the reader's limits (1e6 values, 64 MiB) in time linear in them:
+  // right (config_tree_test checks it), but seconds per input under ASan, where the campaign
+  // would spend its time. Inputs that expand past 1 MiB are read with that limit and end there.
+  try {
+    (void)parse_yaml_config(text, "config", ExpansionLimits{20'000, 1u << 20});
+  } catch (const ConfigError& error) {
+    if (std::string(error.what()).find("the document expands to more than") != std::string::npos) return 0;
+  }
   try {
     (void)load_experiment(text);
   } catch (const ConfigError&) {
