@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,13 +66,46 @@ struct Expansion {
 
 std::string place(const std::string& where) { return where.empty() ? std::string("config") : where; }
 
-// Config values become JSON (episode keys, results rows), whose strings are UTF-8; a YAML file can
-// hold any byte. nlohmann's writer is the check: it names the first byte that is not UTF-8.
+// Config values become JSON (episode keys, results rows), whose strings must be UTF-8, and a YAML
+// file can hold any byte. The well-formed sequences of Unicode's table 3-7 (no overlong forms,
+// surrogates or code points past U+10FFFF), which nlohmann's writer accepts too. Checked
+// without allocating: aliases make the reader see each scalar many times.
+size_t first_byte_not_utf8(const std::string& text) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  auto in = [&](size_t k, unsigned lo, unsigned hi) { return k < n && bytes[k] >= lo && bytes[k] <= hi; };
+  for (size_t k = 0; k < n;) {
+    const unsigned lead = bytes[k];
+    if (lead < 0x80) {
+      ++k;
+      continue;
+    }
+    size_t length = 0;
+    bool ok = false;
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+      ok = in(k + 1, 0x80, 0xBF);
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      const unsigned lo = lead == 0xE0 ? 0xA0 : 0x80, hi = lead == 0xED ? 0x9F : 0xBF;
+      ok = in(k + 1, lo, hi) && in(k + 2, 0x80, 0xBF);
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      const unsigned lo = lead == 0xF0 ? 0x90 : 0x80, hi = lead == 0xF4 ? 0x8F : 0xBF;
+      ok = in(k + 1, lo, hi) && in(k + 2, 0x80, 0xBF) && in(k + 3, 0x80, 0xBF);
+    }
+    if (!ok) return k;
+    k += length;
+  }
+  return std::string::npos;
+}
+
 void require_utf8(const std::string& text, const std::string& where) {
-  try {
-    (void)json(text).dump();
-  } catch (const json::type_error& error) {
-    throw ConfigError(place(where) + ": not UTF-8 text (" + error.what() + ")");
+  if (const size_t k = first_byte_not_utf8(text); k != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[k]));
+    throw ConfigError(place(where) + ": not UTF-8 text (byte " + byte + " at offset " + std::to_string(k) +
+                      ")");
   }
 }
 

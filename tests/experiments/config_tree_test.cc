@@ -55,6 +55,40 @@ TEST(ConfigTree, YamlNestingIsBoundedAt256Levels) {
             std::string::npos);
 }
 
+TEST(ConfigTree, TextMustBeUtf8AsNlohmannsWriterTakesIt) {
+  // Each case against nlohmann's own check (its writer), which every config value meets later.
+  const std::string cases[] = {"plain",
+                               "caf\xc3\xa9",
+                               "\xe2\x82\xac",
+                               "\xf0\x9f\x98\x80",
+                               "\xf4\x8f\xbf\xbf",  // valid
+                               "\xae",
+                               "\xc0\xaf",
+                               "\xc3",
+                               "\xe0\x80\xaf",
+                               "\xed\xa0\x80",  // lone
+                               "\xf4\x90\x80\x80",
+                               "\xf8\x88\x80\x80\x80",
+                               "ab\xe2\x82",
+                               "\xef\xbf\xbf",
+                               "\xf0\x8f\xbf\xbf"};
+  for (const std::string& text : cases) {
+    bool nlohmann_takes_it = true;
+    try {
+      (void)nlohmann::json(text).dump();
+    } catch (const nlohmann::json::type_error&) {
+      nlohmann_takes_it = false;
+    }
+    const std::string said = refusal_yaml("k: \"x" + text + "\"\n");
+    SCOPED_TRACE(said);
+    EXPECT_EQ(said == "accepted", nlohmann_takes_it);
+    if (!nlohmann_takes_it) {
+      EXPECT_EQ(said.rfind("k: not UTF-8 text (byte 0x", 0), 0u);
+    }
+  }
+  EXPECT_EQ(refusal_yaml("k: 1.0 \xae\n"), "k: not UTF-8 text (byte 0xAE at offset 4)");
+}
+
 TEST(ConfigTree, SmallerExpansionLimitsRefuseEarlierWithTheSameMessages) {
   const std::string text =
       "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n";
