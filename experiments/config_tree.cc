@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,13 +53,12 @@ json scalar(const YAML::Node& node) {
 // ("billion laughs"); the tree is cut off, by values and by bytes, long before it could exhaust
 // memory. Nesting is bounded too: no config is deeper than a few levels, and a parser's or a
 // tree's recursion must not meet the stack's end.
-constexpr size_t kMaxConfigValues = 1'000'000;
 constexpr size_t kMaxConfigBytes = 16u << 20;
-constexpr size_t kMaxExpandedBytes = 64u << 20;
 constexpr size_t kMaxDepth = 256;
 
 // What a document has expanded to so far.
 struct Expansion {
+  const ExpansionLimits& limits;
   size_t values = 0;
   size_t bytes = 0;  // of its scalars and keys
   size_t depth = 0;
@@ -66,16 +66,59 @@ struct Expansion {
 
 std::string place(const std::string& where) { return where.empty() ? std::string("config") : where; }
 
+// Config values become JSON (episode keys, results rows), whose strings must be UTF-8, and a YAML
+// file can hold any byte. The well-formed sequences of Unicode's table 3-7 (no overlong forms,
+// surrogates or code points past U+10FFFF), which nlohmann's writer accepts too. Checked
+// without allocating: aliases make the reader see each scalar many times.
+size_t first_byte_not_utf8(const std::string& text) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  auto in = [&](size_t k, unsigned lo, unsigned hi) { return k < n && bytes[k] >= lo && bytes[k] <= hi; };
+  for (size_t k = 0; k < n;) {
+    const unsigned lead = bytes[k];
+    if (lead < 0x80) {
+      ++k;
+      continue;
+    }
+    size_t length = 0;
+    bool ok = false;
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+      ok = in(k + 1, 0x80, 0xBF);
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      const unsigned lo = lead == 0xE0 ? 0xA0 : 0x80, hi = lead == 0xED ? 0x9F : 0xBF;
+      ok = in(k + 1, lo, hi) && in(k + 2, 0x80, 0xBF);
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      const unsigned lo = lead == 0xF0 ? 0x90 : 0x80, hi = lead == 0xF4 ? 0x8F : 0xBF;
+      ok = in(k + 1, lo, hi) && in(k + 2, 0x80, 0xBF) && in(k + 3, 0x80, 0xBF);
+    }
+    if (!ok) return k;
+    k += length;
+  }
+  return std::string::npos;
+}
+
+void require_utf8(const std::string& text, const std::string& where) {
+  if (const size_t k = first_byte_not_utf8(text); k != std::string::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[k]));
+    throw ConfigError(place(where) + ": not UTF-8 text (byte " + byte + " at offset " + std::to_string(k) +
+                      ")");
+  }
+}
+
 json convert(const YAML::Node& node, const std::string& where, Expansion& expansion) {
-  if (++expansion.values > kMaxConfigValues) {
+  if (++expansion.values > expansion.limits.values) {
     throw ConfigError(place(where) + ": the document expands to more than " +
-                      std::to_string(kMaxConfigValues) + " values (through YAML aliases?)");
+                      std::to_string(expansion.limits.values) + " values (through YAML aliases?)");
   }
   auto count_bytes = [&](size_t n) {
     expansion.bytes += n;
-    if (expansion.bytes > kMaxExpandedBytes) {
+    if (expansion.bytes > expansion.limits.bytes) {
       throw ConfigError(place(where) + ": the document expands to more than " +
-                        std::to_string(kMaxExpandedBytes >> 20) + " MiB (through YAML aliases?)");
+                        std::to_string(expansion.limits.bytes >> 20) + " MiB (through YAML aliases?)");
     }
   };
   if (node.IsMap() || node.IsSequence()) {
@@ -98,6 +141,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
           throw ConfigError((where.empty() ? "config" : where) + ": keys must be plain names");
         const std::string key = entry.first.Scalar();
         count_bytes(key.size());
+        require_utf8(key, where.empty() ? "config (a key)" : where + " (a key)");
         const std::string path = where.empty() ? key : where + "." + key;
         if (object.contains(key)) throw ConfigError(path + ": duplicate key");
         object[key] = convert(entry.second, path, expansion);
@@ -113,6 +157,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
     }
     case YAML::NodeType::Scalar:
       count_bytes(node.Scalar().size());
+      require_utf8(node.Scalar(), where);
       return scalar(node);
     default:
       return nullptr;
@@ -121,7 +166,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
 
 }  // namespace
 
-json parse_yaml_config(const std::string& text, const std::string& what) {
+json parse_yaml_config(const std::string& text, const std::string& what, const ExpansionLimits& limits) {
   if (text.size() > kMaxConfigBytes) {
     throw ConfigError(what + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
                       " MiB; not a config file");
@@ -133,7 +178,7 @@ json parse_yaml_config(const std::string& text, const std::string& what) {
     throw ConfigError(what + ": malformed YAML: " + error.what());
   }
   try {
-    Expansion expansion;
+    Expansion expansion{limits};
     json tree = convert(root, "", expansion);
     return tree.is_null() ? json::object() : tree;  // an empty file changes nothing
   } catch (const YAML::Exception& error) {
