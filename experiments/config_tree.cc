@@ -64,6 +64,10 @@ struct Expansion {
   size_t depth = 0;
 };
 
+std::string size_text(size_t bytes) {
+  return bytes % (1u << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
 std::string place(const std::string& where) { return where.empty() ? std::string("config") : where; }
 
 // Config values become JSON (episode keys, results rows), whose strings must be UTF-8, and a YAML
@@ -118,7 +122,7 @@ json convert(const YAML::Node& node, const std::string& where, Expansion& expans
     expansion.bytes += n;
     if (expansion.bytes > expansion.limits.bytes) {
       throw ConfigError(place(where) + ": the document expands to more than " +
-                        std::to_string(expansion.limits.bytes >> 20) + " MiB (through YAML aliases?)");
+                        size_text(expansion.limits.bytes) + " (through YAML aliases?)");
     }
   };
   if (node.IsMap() || node.IsSequence()) {

@@ -20,7 +20,7 @@ namespace hipbot::experiments {
 /// smaller limits serve a caller that must stay cheap (the fuzz harness screens its inputs so).
 struct ExpansionLimits {
   size_t values = 1'000'000;  ///< values: scalars, mappings and sequences
-  size_t bytes = 64u << 20;   ///< bytes of scalars and keys (a whole number of MiB)
+  size_t bytes = 64u << 20;   ///< bytes of scalars and keys
 };
 
 /// YAML text as the JSON tree the schemas read (an empty text is an empty mapping); `what` names

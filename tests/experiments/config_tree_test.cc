@@ -104,10 +104,11 @@ TEST(ConfigTree, SmallerExpansionLimitsRefuseEarlierWithTheSameMessages) {
   const std::string bytes = "a: &a \"" + std::string(600000, 'x') + "\"\nb: [*a, *a]\n";
   EXPECT_EQ(refusal_yaml(bytes), "accepted");
   try {
-    parse_yaml_config(bytes, "config", ExpansionLimits{1000, 1u << 20});
+    parse_yaml_config(bytes, "config", ExpansionLimits{1000, 64u << 10});
     FAIL() << "accepted";
   } catch (const core::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("the document expands to more than 1 MiB"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("the document expands to more than 65536 bytes"),
+              std::string::npos)
         << error.what();
   }
 }

@@ -17,9 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (text.find("plugins") != std::string::npos) return 0;
   // An alias bomb is refused at the reader's limits (1e6 values, 64 MiB) in time linear in them:
   // right (config_tree_test checks it), but seconds per input under ASan, where the campaign
-  // would spend its time. Inputs that expand past 1 MiB are read with that limit and end there.
+  // would spend its time. An input of at most 4 KB (scripts/fuzz.sh) expands past 64 KiB or 10 000
+  // values only through aliases: it is read with those limits and ends there.
   try {
-    (void)parse_yaml_config(text, "config", ExpansionLimits{20'000, 1u << 20});
+    (void)parse_yaml_config(text, "config", ExpansionLimits{10'000, 64u << 10});
   } catch (const ConfigError& error) {
     if (std::string(error.what()).find("the document expands to more than") != std::string::npos) return 0;
   }
