@@ -74,17 +74,17 @@ std::vector<std::string> leaf_keys(const nlohmann::json& section) {
 }
 
 const nlohmann::json* find_dotted(const nlohmann::json& section, const std::string& dotted) {
-  const nlohmann::json* node = &section;
-  size_t start = 0;
-  while (true) {
-    if (!node->is_object()) return nullptr;
-    const size_t dot = dotted.find('.', start);
-    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const auto it = node->find(part);
-    if (it == node->end()) return nullptr;
-    node = &*it;
-    if (dot == std::string::npos) return node;
-    start = dot + 1;
+  // A key may hold dots itself ("latency.fixed_ms: 1" under `episode`, as the schemas read it):
+  // each prefix of the name that ends at a dot is tried as a key, the shortest first, so that
+  // every name leaf_keys gives is found.
+  if (!section.is_object()) return nullptr;
+  for (size_t end = dotted.find('.');; end = dotted.find('.', end + 1)) {
+    const auto it = section.find(dotted.substr(0, end));
+    if (it != section.end()) {
+      if (end == std::string::npos) return &*it;
+      if (const nlohmann::json* found = find_dotted(*it, dotted.substr(end + 1))) return found;
+    }
+    if (end == std::string::npos) return nullptr;
   }
 }
 

@@ -106,7 +106,8 @@ class SectionSchema {
 
 /// The dotted names of the leaves of a section ({"a": {"b": 1}} -> "a.b").
 std::vector<std::string> leaf_keys(const nlohmann::json& section);
-/// The value at a dotted name, or null when there is none.
+/// The value at a dotted name, or null when there is none. A key may itself hold dots
+/// ({"latency.fixed_ms": 1} as {"latency": {"fixed_ms": 1}}), as the schemas read it.
 const nlohmann::json* find_dotted(const nlohmann::json& section, const std::string& dotted);
 /// Sets `dotted` in `section` to `value` (creating the mappings on the way).
 /// \throws ConfigError when a prefix of it holds a value, not a mapping.

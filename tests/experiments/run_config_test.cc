@@ -103,6 +103,9 @@ TEST(RunConfig, RefusalsNameTheKey) {
       {"hipbi: {elites: 40}\nmethod: hipbi\n", "hipbi.elites: must be <= population"},
       {"box: {world: 5}\n", "box.world: must be a mapping of keys to values"},
       {"box: {wdth: 5}\n", "box.wdth: unknown key"},
+      // A key written with its dots (as `hipbot config --defaults` writes some) was not found
+      // again by the unused-key check: a null dereference (found by fuzzing).
+      {"episode: {mode: sync, latency.fixed_ms: 2.0}\n", "episode.latency.fixed_ms: not used in mode sync"},
       // Bytes that are not UTF-8 (found by fuzzing: the refusal itself threw nlohmann's type_error).
       {"box: {world: {dt: 1.0 \xae}}\n", "box.world.dt: not UTF-8 text"},
       {"box: {\xae: 1}\n", "box (a key): not UTF-8 text"},
@@ -112,6 +115,19 @@ TEST(RunConfig, RefusalsNameTheKey) {
     const std::string said = refusal(yaml);
     EXPECT_EQ(said.rfind(expected, 0), 0u) << said;
   }
+}
+
+TEST(RunConfig, FindDottedFindsEveryLeafThatLeafKeysNames) {
+  const nlohmann::json section = nlohmann::json::parse(
+      R"({"mode": "sync", "latency.fixed_ms": 2.0, "a": {"b.c": {"d": 1}, "e": 2}, "f.g": {"h.i": 3}})");
+  for (const std::string& key : core::leaf_keys(section)) {
+    SCOPED_TRACE(key);
+    ASSERT_NE(core::find_dotted(section, key), nullptr);
+  }
+  EXPECT_EQ(*core::find_dotted(section, "a.b.c.d"), 1);
+  EXPECT_EQ(*core::find_dotted(section, "f.g.h.i"), 3);
+  EXPECT_EQ(core::find_dotted(section, "a.b"), nullptr);
+  EXPECT_EQ(core::find_dotted(section, "latency"), nullptr);
 }
 
 TEST(RunConfig, ARefusalQuotesAValueThatIsNotUtf8WithoutThrowingItself) {
