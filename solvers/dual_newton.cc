@@ -78,7 +78,11 @@ void solve_by_dual_newton(const OtProblem& problem, const SolverOptions& options
                        number_text(fixed_s, 2) + " s (predicted from the size; it cannot be interrupted), " +
                        "more than the " + number_text(std::max(0.0, clock.remaining_s()), 2) +
                        " s left; the plan is the product of the marginals";
-      result.plan = problem.a * problem.b.transpose() / std::sqrt(problem.a.sum() * problem.b.sum());
+      // Column by column into the result's storage: one allocation (the product expression made
+      // two temporaries of n x m, whose page faults cost more than the refusal saves).
+      const double scale = std::sqrt(problem.a.sum() * problem.b.sum());
+      result.plan.resize(problem.rows(), problem.cols());
+      for (Index j = 0; j < problem.cols(); ++j) result.plan.col(j) = problem.a * (problem.b[j] / scale);
       return;
     }
   }
