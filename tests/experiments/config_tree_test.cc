@@ -18,9 +18,9 @@ std::string refusal_json(const std::string& text) {
   return "accepted";
 }
 
-std::string refusal_yaml(const std::string& text) {
+std::string refusal_yaml(const std::string& text, const ExpansionLimits& limits = {}) {
   try {
-    parse_yaml_config(text, "config");
+    parse_yaml_config(text, "config", limits);
   } catch (const core::ConfigError& error) {
     return error.what();
   }
@@ -93,24 +93,14 @@ TEST(ConfigTree, SmallerExpansionLimitsRefuseEarlierWithTheSameMessages) {
   const std::string text =
       "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n";
   EXPECT_EQ(refusal_yaml(text), "accepted");
-  try {
-    parse_yaml_config(text, "config", ExpansionLimits{50, 1u << 20});
-    FAIL() << "accepted";
-  } catch (const core::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("the document expands to more than 50 values"),
-              std::string::npos)
-        << error.what();
-  }
+  EXPECT_NE(
+      refusal_yaml(text, ExpansionLimits{50, 1u << 20}).find("the document expands to more than 50 values"),
+      std::string::npos);
   const std::string bytes = "a: &a \"" + std::string(600000, 'x') + "\"\nb: [*a, *a]\n";
   EXPECT_EQ(refusal_yaml(bytes), "accepted");
-  try {
-    parse_yaml_config(bytes, "config", ExpansionLimits{1000, 64u << 10});
-    FAIL() << "accepted";
-  } catch (const core::ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("the document expands to more than 65536 bytes"),
-              std::string::npos)
-        << error.what();
-  }
+  EXPECT_NE(refusal_yaml(bytes, ExpansionLimits{1000, 64u << 10})
+                .find("the document expands to more than 65536 bytes"),
+            std::string::npos);
 }
 
 TEST(ConfigTree, YamlAliasesAreBoundedByBytesAsWellAsValues) {
